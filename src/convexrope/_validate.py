@@ -1,0 +1,185 @@
+"""Input validation and normalisation: the one place where input is checked.
+
+Conventions (written once, used everywhere)
+-------------------------------------------
+* A polygon is a ring of ``n >= 3`` vertices given in either orientation and
+  from any start vertex.  A closing point equal to the first one is dropped.
+  After that, the caller's vertex ``k`` is row ``k`` of the input and edge
+  ``k`` joins vertex ``k`` to vertex ``(k + 1) % n``.  Every index the library
+  returns is in this numbering.
+* CCW and CW are geometric (x to the right, y up): the CCW neighbour of a
+  vertex is the next one when the boundary is walked with the interior on the
+  left, whatever order the caller used.
+* Internally the kernels see the polygon counterclockwise, starting at the
+  lexicographically smallest vertex (minimum x, then minimum y) and scaled by
+  a power of two so that the largest coordinate magnitude lies in [0.5, 1).
+  Scaling by a power of two is exact, so no decision changes; it keeps every
+  product inside the exact range of the predicates.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._predicates import orient
+from ._simple import find_intersection
+
+#: Smallest magnitude a non-zero coordinate may have relative to the largest
+#: one.  Below it, products in the exact predicates could underflow.
+MIN_RELATIVE_MAGNITUDE = 2.0**-400
+
+
+class InvalidPolygonError(ValueError):
+    """The input is not a polygon the library can analyse.
+
+    The message says what is wrong and names the vertex or edge indices
+    involved, in the caller's numbering.
+    """
+
+
+@dataclass(frozen=True)
+class Prepared:
+    """A validated polygon in the kernels' internal form."""
+
+    points: np.ndarray  # (n, 2) float64, caller's numbering, as given
+    n: int
+    order: np.ndarray  # internal index -> caller index, int64 (n,)
+    input_ccw: bool  # whether the caller's order is counterclockwise
+    x: np.ndarray  # internal CCW polygon, scaled, length n + 1
+    y: np.ndarray
+    xq: np.ndarray  # mirrored (y -> -y) and reversed: CCW again, length n + 1
+    yq: np.ndarray
+    scale: float  # the internal coordinates are points * scale
+    holes: int  # interior rings of a shapely polygon that were ignored
+
+
+def _coerce(vertices) -> tuple[np.ndarray, int]:
+    holes = 0
+    geom_type = getattr(vertices, "geom_type", None)
+    if geom_type is not None:
+        if geom_type == "Polygon":
+            if vertices.is_empty:
+                raise InvalidPolygonError("the shapely Polygon is empty")
+            holes = len(vertices.interiors)
+            vertices = np.asarray(vertices.exterior.coords)
+        elif geom_type in ("LinearRing", "LineString"):
+            vertices = np.asarray(vertices.coords)
+        else:
+            raise InvalidPolygonError(
+                f"cannot analyse a shapely {geom_type}: pass one Polygon or LinearRing "
+                "(for a MultiPolygon, analyse each of its .geoms)"
+            )
+        if vertices.ndim == 2 and vertices.shape[1] == 3:
+            vertices = vertices[:, :2]  # drop z: the analysis is planar
+    try:
+        pts = np.array(vertices, dtype=np.float64, order="C", copy=True)
+    except (TypeError, ValueError) as exc:
+        raise InvalidPolygonError(
+            f"vertices must be an (n, 2) array of numbers: {exc}"
+        ) from None
+    if pts.ndim != 2 or pts.shape[1] != 2:
+        raise InvalidPolygonError(
+            f"vertices must have shape (n, 2), got shape {tuple(pts.shape)}"
+        )
+    return pts, holes
+
+
+def prepare(vertices, validate: bool = True) -> Prepared:
+    """Check ``vertices`` and build the internal polygon.
+
+    Raises
+    ------
+    InvalidPolygonError
+        With a message naming the fault and the vertex or edge indices.
+    """
+    pts, holes = _coerce(vertices)
+    bad = np.flatnonzero(~np.isfinite(pts).all(axis=1))
+    if bad.size:
+        k = int(bad[0])
+        raise InvalidPolygonError(
+            f"vertex {k} has a non-finite coordinate {tuple(pts[k])}: "
+            "every coordinate must be a finite number"
+        )
+    if pts.shape[0] >= 2 and np.array_equal(pts[0], pts[-1]):
+        pts = pts[:-1].copy()
+    n = pts.shape[0]
+    if n < 3:
+        raise InvalidPolygonError(
+            f"a polygon needs at least 3 distinct vertices, got {n}"
+        )
+    same = np.flatnonzero((pts == np.roll(pts, -1, axis=0)).all(axis=1))
+    if same.size:
+        k = int(same[0])
+        raise InvalidPolygonError(
+            f"vertices {k} and {(k + 1) % n} are the same point {tuple(pts[k])}: "
+            "remove the repeated vertex"
+        )
+
+    # Scale by a power of two (exact) so that max |coordinate| is in [0.5, 1).
+    amax = float(np.abs(pts).max())
+    _, e = math.frexp(amax)
+    scale = math.ldexp(1.0, -e)
+    nz = np.abs(pts[pts != 0.0])
+    if nz.size and float(nz.min()) < amax * MIN_RELATIVE_MAGNITUDE:
+        k = int(np.flatnonzero(((pts != 0.0) & (np.abs(pts) == nz.min())).any(axis=1))[0])
+        raise InvalidPolygonError(
+            f"vertex {k} has a coordinate of magnitude {float(nz.min()):.3g}, "
+            f"more than 2**400 times smaller than the largest ({amax:.3g}): the exact "
+            "predicates cannot span that range; round it to 0 or rescale the part"
+        )
+    xs = np.ascontiguousarray(pts[:, 0] * scale)
+    ys = np.ascontiguousarray(pts[:, 1] * scale)
+
+    # Start vertex: lexicographically smallest (a strict convex-hull corner,
+    # whatever the tie-breaking in the caller's order).
+    xmin = xs.min()
+    cand = np.flatnonzero(xs == xmin)
+    k = int(cand[np.argmin(ys[cand])])
+    kp, kn = (k - 1) % n, (k + 1) % n
+    o = orient(xs, ys, kp, k, kn)
+    if o == 0:
+        raise InvalidPolygonError(
+            f"vertices {kp}, {k}, {kn} are collinear at the extreme vertex {k}: the "
+            "polygon has zero area there or its edges overlap"
+        )
+    input_ccw = o > 0
+    if validate:
+        a, b = find_intersection(xs, ys)
+        if a >= 0:
+            raise InvalidPolygonError(_intersection_message(pts, int(a), int(b)))
+    ar = np.arange(n, dtype=np.int64)
+    order = (k + ar) % n if input_ccw else (k - ar) % n
+    x = np.empty(n + 1)
+    y = np.empty(n + 1)
+    x[:n] = xs[order]
+    y[:n] = ys[order]
+    x[n] = x[0]
+    y[n] = y[0]
+    rev = (n - ar) % n
+    xq = np.empty(n + 1)
+    yq = np.empty(n + 1)
+    xq[:n] = x[rev]
+    yq[:n] = -y[rev]
+    xq[n] = xq[0]
+    yq[n] = yq[0]
+    for arr in (pts, order):
+        arr.setflags(write=False)
+    return Prepared(pts, n, order, bool(input_ccw), x, y, xq, yq, scale, holes)
+
+
+def _intersection_message(pts: np.ndarray, a: int, b: int) -> str:
+    n = pts.shape[0]
+    if (a + 1) % n == b or (b + 1) % n == a:
+        shared = b if (a + 1) % n == b else a
+        return (
+            f"the polygon is not simple: consecutive edges {a} and {b} overlap beyond "
+            f"their shared vertex {shared} (the boundary folds back on itself)"
+        )
+    return (
+        f"the polygon is not simple: edge {a} (vertices {a}-{(a + 1) % n}) and edge {b} "
+        f"(vertices {b}-{(b + 1) % n}) meet; edges may only meet at the vertex two "
+        "consecutive edges share"
+    )
