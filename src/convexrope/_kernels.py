@@ -116,7 +116,7 @@ def _line_meets_segment(vx, vy, jx, jy, hx, hy, ix, iy):
     return sqp == 0 or sqp == sq
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def rope_pass(x, y, stats):
     """One pass of the CCW convex rope algorithm (Sec. V).
 
@@ -226,8 +226,22 @@ def rope_pass(x, y, stats):
             jy = y[j]
             vx = x[v]
             vy = y[v]
-            if _turn(jx, jy, vx, vy, ix, iy) <= 0:
+            tv = _turn(jx, jy, vx, vy, ix, iy)
+            if tv < 0:
                 break
+            if tv == 0:
+                # i lies straight on beyond v, on the ray from j through v:
+                # the rope to i passes through v, so v is i's source (the
+                # nearest vertex on the bounding ray).  The paper stops here
+                # and gives i the farther source j.
+                if sp + 3 >= cap:
+                    hul, ang, cap = _grow_stack(hul, ang, sp)
+                ang[sp + 1] = _add_turn(ang[sp], x, y, hul[sp - 1], j, v)
+                turns += 1
+                sp += 1
+                hul[sp] = v
+                pushes += 1
+                continue
             # Case C: segment (i-1, i) cuts the path segment (j, v).
             tests += 1
             xs = _line_meets_segment(vx, vy, jx, jy, x[i - 1], y[i - 1], ix, iy)
@@ -312,7 +326,7 @@ def _in_open_arc(jx, jy, ax, ay, sx, sy, bx, by):
     return ad > 0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _crossing_first(jx, jy, ax, ay, bx, by, cx, cy, ex, ey):
     """Whether the ray's crossing with edge (a, b) comes before its crossing
     with edge (c, e).  Both edges cross the ray's line properly and do not
@@ -330,30 +344,28 @@ def _crossing_first(jx, jy, ax, ay, bx, by, cx, cy, ex, ey):
     return side != orient_xy(ax, ay, bx, by, jx, jy)
 
 
-@njit(cache=True)
-def _before(x, y, j, kind1, i1, kind2, i2):
+@njit(cache=True, inline="always")
+def _before(jx, jy, k1, a1x, a1y, b1x, b1y, k2, a2x, a2y, b2x, b2y):
     """Whether hit 1 comes before hit 2 along the ray from j.  A hit is a
-    vertex (kind 2) or a proper crossing of edge (i, i+1) (kind 3).  The ray
-    direction is implied: both hits lie on it beyond j."""
-    jx = x[j]
-    jy = y[j]
-    if kind1 == 2 and kind2 == 2:
-        # nearer vertex: dot(q2 - q1, q1 - j) > 0
-        return dot_xy(x[i1], y[i1], x[i2], y[i2], jx, jy, x[i1], y[i1]) > 0
-    if kind1 == 2:
-        c = i2
-        e = i2 + 1
-        return orient_xy(x[c], y[c], x[e], y[e], x[i1], y[i1]) == orient_xy(
-            x[c], y[c], x[e], y[e], jx, jy
+    vertex a (kind 2) or a proper crossing of the edge (a, b) (kind 3); both
+    lie on the ray beyond j, which fixes its direction.  Degree-2 predicates
+    only."""
+    if k1 == 2 and k2 == 2:
+        # the nearer vertex: dot(q2 - q1, q1 - j) > 0
+        return dot_xy(a1x, a1y, a2x, a2y, jx, jy, a1x, a1y) > 0
+    if k1 == 2:
+        # vertex q before the crossing of (c, e) iff q is on j's side of (c, e)
+        return orient_xy(a2x, a2y, b2x, b2y, a1x, a1y) == orient_xy(
+            a2x, a2y, b2x, b2y, jx, jy
         )
-    if kind2 == 2:
-        return not _before(x, y, j, kind2, i2, kind1, i1)
-    return _crossing_first(
-        jx, jy, x[i1], y[i1], x[i1 + 1], y[i1 + 1], x[i2], y[i2], x[i2 + 1], y[i2 + 1]
-    )
+    if k2 == 2:
+        return orient_xy(a1x, a1y, b1x, b1y, a2x, a2y) != orient_xy(
+            a1x, a1y, b1x, b1y, jx, jy
+        )
+    return _crossing_first(jx, jy, a1x, a1y, b1x, b1y, a2x, a2y, b2x, b2y)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _scan_chain(x, y, j, s, first, last):
     """First hit, beyond p_j, of the ray from p_s through p_j with the chain
     of edges (first, first+1), ..., (last-1, last) (indices cyclic; x[n] is
@@ -365,45 +377,64 @@ def _scan_chain(x, y, j, s, first, last):
     sy = y[s]
     best_kind = 0
     best = -1
+    bax = 0.0
+    bay = 0.0
+    bbx = 0.0
+    bby = 0.0
     a = first % n
-    oa = orient_xy(sx, sy, jx, jy, x[a], y[a])
+    ax = x[a]
+    ay = y[a]
+    oa = orient_xy(sx, sy, jx, jy, ax, ay)
     examined = 0
+    stop = last % n
     while True:
         b = a + 1  # x[n] is vertex 0 again
+        bx = x[b]
+        by = y[b]
         examined += 1
-        ob = orient_xy(sx, sy, jx, jy, x[b], y[b])
+        ob = orient_xy(sx, sy, jx, jy, bx, by)
         kind = 0
         if oa == 0:
             # vertex a on the line: a hit if beyond j
-            if dot_xy(jx, jy, x[a], y[a], sx, sy, jx, jy) > 0:
+            if dot_xy(jx, jy, ax, ay, sx, sy, jx, jy) > 0:
                 kind = 2
-        elif oa * ob < 0:
+        elif oa != ob and ob != 0:
             # proper crossing of the line; beyond j iff orient(a, b, j) and
             # cross(b - a, j - s) have opposite signs
-            if orient_xy(x[a], y[a], x[b], y[b], jx, jy) * cross_xy(
-                x[a], y[a], x[b], y[b], sx, sy, jx, jy
+            if orient_xy(ax, ay, bx, by, jx, jy) * cross_xy(
+                ax, ay, bx, by, sx, sy, jx, jy
             ) < 0:
                 kind = 3
         if kind != 0:
-            if best_kind == 0 or _before(x, y, j, kind, a, best_kind, best):
+            if best_kind == 0 or _before(
+                jx, jy, kind, ax, ay, bx, by, best_kind, bax, bay, bbx, bby
+            ):
                 best_kind = kind
                 best = a
+                bax = ax
+                bay = ay
+                bbx = bx
+                bby = by
         bb = b % n
-        if bb == last % n:
+        if bb == stop:
             # the chain's last vertex
-            if ob == 0 and dot_xy(jx, jy, x[b], y[b], sx, sy, jx, jy) > 0:
-                if best_kind == 0 or _before(x, y, j, 2, bb, best_kind, best):
+            if ob == 0 and dot_xy(jx, jy, bx, by, sx, sy, jx, jy) > 0:
+                if best_kind == 0 or _before(
+                    jx, jy, 2, bx, by, bx, by, best_kind, bax, bay, bbx, bby
+                ):
                     best_kind = 2
                     best = bb
             break
         a = bb
+        ax = bx
+        ay = by
         oa = ob
         if examined > n:
             break
     return best_kind, best, examined
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def shoot(x, y, j, s, s2):
     """First boundary point on the ray from p_s through p_j, beyond p_j.
 
@@ -455,7 +486,7 @@ def shoot(x, y, j, s, s2):
     return _scan_chain(x, y, j, s, jn, s2)
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def shoot_all(x, y, js, ss, s2s, stats):
     """:func:`shoot` for many contacts; returns (kind, index) arrays."""
     m = js.shape[0]
@@ -469,3 +500,227 @@ def shoot_all(x, y, js, ss, s2s, stats):
         examined += e
     stats[STAT_POCKET] += examined
     return kind, idx
+
+
+@njit(cache=True, nogil=True)
+def scan_input(px, py):
+    """One pass over the caller's coordinates for the validation shell.
+
+    Returns ``(bad, dup, amax, amin_nz, lexmin)``: the first vertex with a
+    non-finite coordinate (or -1); the first ``k`` whose successor repeats it
+    (or -1); the largest coordinate magnitude; the smallest non-zero one
+    (``inf`` if none); the lexicographically smallest vertex (min x, then
+    min y; the first such in the caller's order).
+    """
+    n = px.shape[0]
+    bad = -1
+    dup = -1
+    amax = 0.0
+    amin = np.inf
+    lex = 0
+    for k in range(n):
+        xk = px[k]
+        yk = py[k]
+        if not (np.isfinite(xk) and np.isfinite(yk)):
+            if bad < 0:
+                bad = k
+            continue
+        ax = abs(xk)
+        ay = abs(yk)
+        if ax > amax:
+            amax = ax
+        if ay > amax:
+            amax = ay
+        if ax != 0.0 and ax < amin:
+            amin = ax
+        if ay != 0.0 and ay < amin:
+            amin = ay
+        if xk < px[lex] or (xk == px[lex] and yk < py[lex]):
+            lex = k
+        k1 = k + 1 if k + 1 < n else 0
+        if dup < 0 and xk == px[k1] and yk == py[k1]:
+            dup = k
+    return bad, dup, amax, amin, lex
+
+
+@njit(cache=True, nogil=True)
+def build_internal(px, py, scale, order):
+    """The internal CCW polygon (x, y) and its mirrored reversal (xq, yq),
+    each of length n + 1 with the closing copy of vertex 0."""
+    n = order.shape[0]
+    x = np.empty(n + 1)
+    y = np.empty(n + 1)
+    xq = np.empty(n + 1)
+    yq = np.empty(n + 1)
+    for t in range(n):
+        c = order[t]
+        x[t] = px[c] * scale
+        y[t] = py[c] * scale
+    x[n] = x[0]
+    y[n] = y[0]
+    for q in range(n):
+        t = n - q if q > 0 else 0
+        xq[q] = x[t]
+        yq[q] = -y[t]
+    xq[n] = xq[0]
+    yq[n] = yq[0]
+    return x, y, xq, yq
+
+
+@njit(cache=True, nogil=True)
+def contacts(x, y, src_p, src_q):
+    """Internal CCW and CW sources (CW ones mapped back from the mirrored
+    polygon) and the visible contacts.
+
+    A vertex is visible when it has both sources (Sec. III) *and* its free
+    arc is not empty.  The second condition is ours: on degenerate input
+    (rope segments running along collinear edges, e.g. on integer grids) the
+    algorithm can leave both sources on a hidden vertex with both pointing
+    the same way, an empty arc.
+    """
+    n = src_p.shape[0] - 1
+    ccw = np.empty(n, np.int64)
+    cw = np.empty(n, np.int64)
+    vis = np.zeros(n, np.bool_)
+    m = 0
+    for t in range(n):
+        ccw[t] = src_p[t]
+        q = n - t if t > 0 else 0
+        sq = src_q[q]
+        cw[t] = (n - sq) % n if sq >= 0 else -1
+        if ccw[t] >= 0 and cw[t] >= 0:
+            a = ccw[t]
+            b = cw[t]
+            if not (
+                cross_xy(x[t], y[t], x[a], y[a], x[t], y[t], x[b], y[b]) == 0
+                and dot_xy(x[t], y[t], x[a], y[a], x[t], y[t], x[b], y[b]) > 0
+            ):
+                vis[t] = True
+                m += 1
+    js = np.empty(m, np.int64)
+    k = 0
+    for t in range(n):
+        if vis[t]:
+            js[k] = t
+            k += 1
+    return ccw, cw, vis, js
+
+
+@njit(cache=True, nogil=True)
+def assemble(px, py, order, input_ccw, ccw, cw, vis, js, kind_c, idx_c, kind_w, idx_w):
+    """Everything in the caller's numbering, from the internal results.
+
+    ``kind_w``/``idx_w`` are the CW-sense shooting results on the mirrored
+    polygon; they are mapped back here.  Hit points and clearances are
+    computed in the caller's own coordinates (floats are used only here, for
+    reported values).
+    """
+    n = order.shape[0]
+    visible = np.zeros(n, np.bool_)
+    raw_ccw = np.full(n, -1, np.int64)
+    raw_cw = np.full(n, -1, np.int64)
+    for t in range(n):
+        c = order[t]
+        if ccw[t] >= 0:
+            raw_ccw[c] = order[ccw[t]]
+        if cw[t] >= 0:
+            raw_cw[c] = order[cw[t]]
+        visible[c] = vis[t]
+    ccw_source = np.full(n, -1, np.int64)
+    cw_source = np.full(n, -1, np.int64)
+    for c in range(n):
+        if visible[c]:
+            ccw_source[c] = raw_ccw[c]
+            cw_source[c] = raw_cw[c]
+    arc0 = np.full((n, 2), np.nan)
+    arc1 = np.full((n, 2), np.nan)
+    sh_edge = np.full((2, n), -1, np.int64)
+    sh_vertex = np.full((2, n), -1, np.int64)
+    sh_point = np.full((2, n, 2), np.nan)
+    sh_clear = np.full((2, n), np.nan)
+    for q in range(js.shape[0]):
+        t = js[q]
+        c = order[t]
+        for sense in range(2):
+            if sense == 0:
+                src = ccw[t]
+                kind = kind_c[q]
+                idx = idx_c[q]
+            else:
+                src = cw[t]
+                kind = kind_w[q]
+                idx = idx_w[q]
+                # mirrored polygon index -> internal index
+                if kind == 2:
+                    idx = (n - idx) % n
+                elif kind == 3:
+                    idx = (n - idx - 1) % n
+                elif kind == 1:
+                    idx = (t - 1) % n
+            s = order[src]
+            dx = px[s] - px[c]
+            dy = py[s] - py[c]
+            ln = np.sqrt(dx * dx + dy * dy)
+            if sense == 0:
+                arc0[c, 0] = dx / ln
+                arc0[c, 1] = dy / ln
+            else:
+                arc1[c, 0] = dx / ln
+                arc1[c, 1] = dy / ln
+            if kind == 0:
+                sh_clear[sense, c] = np.inf
+                continue
+            if kind == 1:
+                e = idx
+                sh_edge[sense, c] = order[e] if input_ccw else order[(e + 1) % n]
+                sh_point[sense, c, 0] = px[c]
+                sh_point[sense, c, 1] = py[c]
+                sh_clear[sense, c] = 0.0
+                continue
+            if kind == 2:
+                v = order[idx]
+                sh_edge[sense, c] = v
+                sh_vertex[sense, c] = v
+                hx = px[v]
+                hy = py[v]
+            else:
+                e = idx
+                a = order[e]
+                b = order[(e + 1) % n]
+                sh_edge[sense, c] = a if input_ccw else b
+                # intersection of line (s, c) with edge (a, b), in floats
+                ux = px[c] - px[s]
+                uy = py[c] - py[s]
+                oa = ux * (py[a] - py[s]) - uy * (px[a] - px[s])
+                ob = ux * (py[b] - py[s]) - uy * (px[b] - px[s])
+                tt = oa / (oa - ob)
+                if tt < 0.0:
+                    tt = 0.0
+                elif tt > 1.0:
+                    tt = 1.0
+                hx = px[a] + tt * (px[b] - px[a])
+                hy = py[a] + tt * (py[b] - py[a])
+            sh_point[sense, c, 0] = hx
+            sh_point[sense, c, 1] = hy
+            ddx = hx - px[c]
+            ddy = hy - py[c]
+            sh_clear[sense, c] = np.sqrt(ddx * ddx + ddy * ddy)
+    return (
+        visible, ccw_source, cw_source, raw_ccw, raw_cw, arc0, arc1,
+        sh_edge, sh_vertex, sh_point, sh_clear,
+    )
+
+
+@njit(cache=True, nogil=True)
+def hull_corners(x, y, hull):
+    """Mask of the strict corners among the hull-boundary vertices."""
+    m = hull.shape[0]
+    out = np.ones(m, np.bool_)
+    if m < 3:
+        return out
+    for t in range(m):
+        a = hull[t - 1] if t > 0 else hull[m - 1]
+        b = hull[t]
+        c = hull[t + 1] if t + 1 < m else hull[0]
+        out[t] = orient_xy(x[a], y[a], x[b], y[b], x[c], y[c]) != 0
+    return out

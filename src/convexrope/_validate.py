@@ -24,7 +24,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._predicates import orient
+from ._kernels import build_internal, scan_input
+from ._predicates import orient_xy
 from ._simple import find_intersection
 
 #: Smallest magnitude a non-zero coordinate may have relative to the largest
@@ -96,50 +97,42 @@ def prepare(vertices, validate: bool = True) -> Prepared:
         With a message naming the fault and the vertex or edge indices.
     """
     pts, holes = _coerce(vertices)
-    bad = np.flatnonzero(~np.isfinite(pts).all(axis=1))
-    if bad.size:
-        k = int(bad[0])
+    if pts.shape[0] >= 2 and np.array_equal(pts[0], pts[-1]):
+        pts = pts[:-1]
+    n = pts.shape[0]
+    px = np.ascontiguousarray(pts[:, 0])
+    py = np.ascontiguousarray(pts[:, 1])
+    if n == 0:
+        raise InvalidPolygonError("a polygon needs at least 3 distinct vertices, got 0")
+    bad, dup, amax, amin, k = scan_input(px, py)
+    if bad >= 0:
         raise InvalidPolygonError(
-            f"vertex {k} has a non-finite coordinate {tuple(pts[k])}: "
+            f"vertex {bad} has a non-finite coordinate {tuple(pts[bad].tolist())}: "
             "every coordinate must be a finite number"
         )
-    if pts.shape[0] >= 2 and np.array_equal(pts[0], pts[-1]):
-        pts = pts[:-1].copy()
-    n = pts.shape[0]
     if n < 3:
+        raise InvalidPolygonError(f"a polygon needs at least 3 distinct vertices, got {n}")
+    if dup >= 0:
         raise InvalidPolygonError(
-            f"a polygon needs at least 3 distinct vertices, got {n}"
+            f"vertices {dup} and {(dup + 1) % n} are the same point "
+            f"{tuple(pts[dup].tolist())}: remove the repeated vertex"
         )
-    same = np.flatnonzero((pts == np.roll(pts, -1, axis=0)).all(axis=1))
-    if same.size:
-        k = int(same[0])
+    if amin < amax * MIN_RELATIVE_MAGNITUDE:
+        kk = int(np.flatnonzero((np.abs(pts) == amin).any(axis=1))[0])
         raise InvalidPolygonError(
-            f"vertices {k} and {(k + 1) % n} are the same point {tuple(pts[k])}: "
-            "remove the repeated vertex"
+            f"vertex {kk} has a coordinate of magnitude {amin:.3g}, more than 2**400 "
+            f"times smaller than the largest ({amax:.3g}): the exact predicates cannot "
+            "span that range; round it to 0 or rescale the part"
         )
-
     # Scale by a power of two (exact) so that max |coordinate| is in [0.5, 1).
-    amax = float(np.abs(pts).max())
     _, e = math.frexp(amax)
     scale = math.ldexp(1.0, -e)
-    nz = np.abs(pts[pts != 0.0])
-    if nz.size and float(nz.min()) < amax * MIN_RELATIVE_MAGNITUDE:
-        k = int(np.flatnonzero(((pts != 0.0) & (np.abs(pts) == nz.min())).any(axis=1))[0])
-        raise InvalidPolygonError(
-            f"vertex {k} has a coordinate of magnitude {float(nz.min()):.3g}, "
-            f"more than 2**400 times smaller than the largest ({amax:.3g}): the exact "
-            "predicates cannot span that range; round it to 0 or rescale the part"
-        )
-    xs = np.ascontiguousarray(pts[:, 0] * scale)
-    ys = np.ascontiguousarray(pts[:, 1] * scale)
 
     # Start vertex: lexicographically smallest (a strict convex-hull corner,
     # whatever the tie-breaking in the caller's order).
-    xmin = xs.min()
-    cand = np.flatnonzero(xs == xmin)
-    k = int(cand[np.argmin(ys[cand])])
+    k = int(k)
     kp, kn = (k - 1) % n, (k + 1) % n
-    o = orient(xs, ys, kp, k, kn)
+    o = orient_xy(px[kp], py[kp], px[k], py[k], px[kn], py[kn])
     if o == 0:
         raise InvalidPolygonError(
             f"vertices {kp}, {k}, {kn} are collinear at the extreme vertex {k}: the "
@@ -147,24 +140,13 @@ def prepare(vertices, validate: bool = True) -> Prepared:
         )
     input_ccw = o > 0
     if validate:
-        a, b = find_intersection(xs, ys)
+        a, b = find_intersection(px, py)
         if a >= 0:
             raise InvalidPolygonError(_intersection_message(pts, int(a), int(b)))
     ar = np.arange(n, dtype=np.int64)
     order = (k + ar) % n if input_ccw else (k - ar) % n
-    x = np.empty(n + 1)
-    y = np.empty(n + 1)
-    x[:n] = xs[order]
-    y[:n] = ys[order]
-    x[n] = x[0]
-    y[n] = y[0]
-    rev = (n - ar) % n
-    xq = np.empty(n + 1)
-    yq = np.empty(n + 1)
-    xq[:n] = x[rev]
-    yq[:n] = -y[rev]
-    xq[n] = xq[0]
-    yq[n] = yq[0]
+    x, y, xq, yq = build_internal(px, py, scale, order)
+    pts = np.ascontiguousarray(pts)
     for arr in (pts, order):
         arr.setflags(write=False)
     return Prepared(pts, n, order, bool(input_ccw), x, y, xq, yq, scale, holes)

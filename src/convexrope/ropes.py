@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from typing import Literal, NamedTuple
 
@@ -50,7 +51,7 @@ def _ro(a: np.ndarray) -> np.ndarray:
 
 
 @dataclass(frozen=True, eq=False)
-class Ropes:
+class Ropes:  # noqa: PLR0904
     """Convex ropes of a simple polygon.  Build with :func:`convexrope.ropes`.
 
     Every index is the caller's vertex number; every array is read-only.
@@ -118,7 +119,6 @@ class Ropes:
     raw_cw_source: np.ndarray
     arc_start: np.ndarray
     arc_end: np.ndarray
-    arc_angles: np.ndarray
     ccw_shadow: Shadow
     cw_shadow: Shadow
     stats: dict = field(repr=False)
@@ -190,6 +190,16 @@ class Ropes:
         src = self._sources(sense)
         kids = np.flatnonzero(self.visible)
         return np.stack([kids, src[kids]], axis=1)
+
+    @functools.cached_property
+    def arc_angles(self) -> np.ndarray:
+        """The free arcs as angles in radians, ``(n, 2)``: start in (-pi, pi]
+        (the direction of ``ccw_source``) and end = start + width, with the
+        width in (0, 2 pi); NaN for hidden vertices."""
+        t0 = np.arctan2(self.arc_start[:, 1], self.arc_start[:, 0])
+        t1 = np.arctan2(self.arc_end[:, 1], self.arc_end[:, 0])
+        out = np.stack([t0, t0 + np.mod(t1 - t0, 2 * np.pi)], axis=1)
+        return _ro(out)
 
     @property
     def hidden(self) -> np.ndarray:
@@ -271,12 +281,31 @@ def ropes(vertices, *, validate: bool = True) -> Ropes:
     >>> r.hull.tolist(), r.visible.tolist()
     ([0, 1, 2, 4], [True, True, True, True, True])
     >>> r.ccw_source.tolist(), r.cw_source.tolist()
-    ([4, 0, 1, 2, 0], [1, 2, 0, 4, 3])
+    ([4, 0, 1, 2, 2], [1, 2, 4, 4, 0])
     >>> float(r.ccw_shadow.clearance[3])
     0.0
     """
     prep = prepare(vertices, validate=validate)
     return _analyse(prep)
+
+
+_POOL = None
+_PARALLEL_MIN_N = 20_000
+
+
+def _pair(f, args_a, args_b, n):
+    """Run two independent kernel calls, on two threads for large inputs
+    (the kernels release the GIL)."""
+    global _POOL
+    if n < _PARALLEL_MIN_N:
+        return f(*args_a), f(*args_b)
+    if _POOL is None:
+        from concurrent.futures import ThreadPoolExecutor
+
+        _POOL = ThreadPoolExecutor(max_workers=2, thread_name_prefix="convexrope")
+    fut = _POOL.submit(f, *args_b)
+    ra = f(*args_a)
+    return ra, fut.result()
 
 
 def _analyse(prep: Prepared) -> Ropes:
@@ -285,142 +314,52 @@ def _analyse(prep: Prepared) -> Ropes:
     st_ccw = np.zeros(K.N_STATS, np.int64)
     st_cw = np.zeros(K.N_STATS, np.int64)
     st_sh = np.zeros(K.N_STATS, np.int64)
-    src_p, hull_p = K.rope_pass(prep.x, prep.y, st_ccw)
-    src_q, _ = K.rope_pass(prep.xq, prep.yq, st_cw)
-
-    ar = np.arange(n, dtype=np.int64)
-    qi = (n - ar) % n  # internal index p <-> mirrored index q = (n - p) % n
-    ccw_i = src_p[:n] % np.int64(max(n, 1))
-    ccw_i = np.where(src_p[:n] >= 0, ccw_i, -1)
-    cw_raw = src_q[qi]  # Q-index source of Q-vertex q(p)
-    cw_i = np.where(cw_raw >= 0, (n - cw_raw) % n, -1)
-    vis_i = (ccw_i >= 0) & (cw_i >= 0)
-
-    # caller numbering
-    def to_caller_idx(a_int):
-        out = np.full(n, -1, np.int64)
-        ok = a_int >= 0
-        out[order[ok]] = order[a_int[ok]]
-        return out
-
-    visible = np.zeros(n, bool)
-    visible[order] = vis_i
-    raw_ccw = to_caller_idx(ccw_i)
-    raw_cw = to_caller_idx(cw_i)
-    ccw_source = np.where(visible, raw_ccw, -1)
-    cw_source = np.where(visible, raw_cw, -1)
-
-    hb = order[hull_p]
-    hp = prep.x[hull_p], prep.y[hull_p]
-    m = hull_p.shape[0]
-    corner = np.ones(m, bool)
-    if m >= 3:
-        from ._predicates import orient
-
-        for t in range(m):
-            a, b, c = hull_p[t - 1], hull_p[t], hull_p[(t + 1) % m]
-            corner[t] = orient(prep.x, prep.y, a, b, c) != 0
-    del hp
-    hull = hb[corner]
-
-    # arcs
-    P = prep.points
-    arc_start = np.full((n, 2), np.nan)
-    arc_end = np.full((n, 2), np.nan)
-    arc_angles = np.full((n, 2), np.nan)
-    vj = np.flatnonzero(visible)
-    if vj.size:
-        u0 = P[ccw_source[vj]] - P[vj]
-        u1 = P[cw_source[vj]] - P[vj]
-        u0 = u0 / np.hypot(u0[:, 0], u0[:, 1])[:, None]
-        u1 = u1 / np.hypot(u1[:, 0], u1[:, 1])[:, None]
-        arc_start[vj] = u0
-        arc_end[vj] = u1
-        t0 = np.arctan2(u0[:, 1], u0[:, 0])
-        t1 = np.arctan2(u1[:, 1], u1[:, 0])
-        width = np.mod(t1 - t0, 2 * np.pi)
-        arc_angles[vj, 0] = t0
-        arc_angles[vj, 1] = t0 + width
-
-    # shadows (our exact replacement for the paper's shadow array)
-    js = np.flatnonzero(vis_i).astype(np.int64)
-    s_ccw = ccw_i[js]
-    s_cw = cw_i[js]
-    kind_c, idx_c = K.shoot_all(prep.x, prep.y, js, s_ccw, s_cw, st_sh)
-    jq = (n - js) % n
-    kind_w, idx_w = K.shoot_all(
-        prep.xq, prep.yq, jq, (n - s_cw) % n, (n - s_ccw) % n, st_sh
+    st_sh2 = np.zeros(K.N_STATS, np.int64)
+    # Sec. VI / heart.c: the CCW pass, and the CW pass as the CCW pass on the
+    # mirrored (y -> -y), reversed polygon.
+    (src_p, hull_p), (src_q, _) = _pair(
+        K.rope_pass, (prep.x, prep.y, st_ccw), (prep.xq, prep.yq, st_cw), n
     )
-    # map CW results from the mirrored polygon back to internal indices
-    idx_w_p = idx_w.copy()
-    vmask = kind_w == 2
-    idx_w_p[vmask] = (n - idx_w[vmask]) % n
-    emask = kind_w == 3
-    idx_w_p[emask] = (n - idx_w[emask] - 1) % n
-    zmask = kind_w == 1
-    idx_w_p[zmask] = (js[zmask] - 1) % n
-
-    def build_shadow(kind, idx, src_int):
-        edge = np.full(n, -1, np.int64)
-        vertex = np.full(n, -1, np.int64)
-        point = np.full((n, 2), np.nan)
-        clear = np.full(n, np.nan)
-        cj = order[js]  # caller index of each contact
-        # internal edge e -> caller edge index
-        def cedge(e):
-            return order[e] if prep.input_ccw else order[(e + 1) % n]
-
-        k0 = kind == 0
-        clear[cj[k0]] = np.inf
-        k1 = kind == 1
-        edge[cj[k1]] = cedge(idx[k1])
-        point[cj[k1]] = P[cj[k1]]
-        clear[cj[k1]] = 0.0
-        k2 = kind == 2
-        hv = order[idx[k2]]
-        edge[cj[k2]] = hv
-        vertex[cj[k2]] = hv
-        point[cj[k2]] = P[hv]
-        k3 = kind == 3
-        e = idx[k3]
-        edge[cj[k3]] = cedge(e)
-        if k3.any():
-            S = P[order[src_int[k3]]]
-            J = P[cj[k3]]
-            A = P[order[e]]
-            B = P[order[(e + 1) % n]]
-            d = J - S
-            oa = d[:, 0] * (A[:, 1] - S[:, 1]) - d[:, 1] * (A[:, 0] - S[:, 0])
-            ob = d[:, 0] * (B[:, 1] - S[:, 1]) - d[:, 1] * (B[:, 0] - S[:, 0])
-            t = np.clip(oa / (oa - ob), 0.0, 1.0)
-            point[cj[k3]] = A + t[:, None] * (B - A)
-        kk = k2 | k3
-        diff = point[cj[kk]] - P[cj[kk]]
-        clear[cj[kk]] = np.hypot(diff[:, 0], diff[:, 1])
-        return Shadow(_ro(edge), _ro(vertex), _ro(point), _ro(clear))
-
-    ccw_shadow = build_shadow(kind_c, idx_c, s_ccw)
-    cw_shadow = build_shadow(kind_w, idx_w_p, s_cw)
-
+    ccw, cw, vis, js = K.contacts(prep.x, prep.y, src_p, src_q)
+    jq = (n - js) % n
+    (kind_c, idx_c), (kind_w, idx_w) = _pair(
+        K.shoot_all,
+        (prep.x, prep.y, js, ccw[js], cw[js], st_sh),
+        (prep.xq, prep.yq, jq, (n - cw[js]) % n, (n - ccw[js]) % n, st_sh2),
+        n,
+    )
+    P = prep.points
+    (
+        visible, ccw_source, cw_source, raw_ccw, raw_cw, arc0, arc1,
+        sh_edge, sh_vertex, sh_point, sh_clear,
+    ) = K.assemble(
+        np.ascontiguousarray(P[:, 0]), np.ascontiguousarray(P[:, 1]), order,
+        prep.input_ccw, ccw, cw, vis, js, kind_c, idx_c, kind_w, idx_w,
+    )
+    corner = K.hull_corners(prep.x, prep.y, hull_p)
+    hb = order[hull_p]
+    shadows = [
+        Shadow(_ro(sh_edge[k]), _ro(sh_vertex[k]), _ro(sh_point[k]), _ro(sh_clear[k]))
+        for k in range(2)
+    ]
+    st_sh += st_sh2
     stats = {"ccw": _stats_dict(st_ccw), "cw": _stats_dict(st_cw), "shadow": _stats_dict(st_sh)}
-    start = int(order[0])
     return Ropes(
         vertices=prep.points,
         n=n,
         input_ccw=prep.input_ccw,
-        start=start,
-        hull=_ro(hull.astype(np.int64)),
-        hull_boundary=_ro(hb.astype(np.int64)),
+        start=int(order[0]),
+        hull=_ro(hb[corner]),
+        hull_boundary=_ro(hb),
         visible=_ro(visible),
         ccw_source=_ro(ccw_source),
         cw_source=_ro(cw_source),
         raw_ccw_source=_ro(raw_ccw),
         raw_cw_source=_ro(raw_cw),
-        arc_start=_ro(arc_start),
-        arc_end=_ro(arc_end),
-        arc_angles=_ro(arc_angles),
-        ccw_shadow=ccw_shadow,
-        cw_shadow=cw_shadow,
+        arc_start=_ro(arc0),
+        arc_end=_ro(arc1),
+        ccw_shadow=shadows[0],
+        cw_shadow=shadows[1],
         stats=stats,
         holes_ignored=prep.holes,
     )

@@ -1,0 +1,654 @@
+"""Exact simplicity test for a closed polygon ring (Shamos–Hoey sweep line).
+
+A ring of ``n >= 3`` vertices ``p_0 .. p_{n-1}`` has the edges
+``e_k = [p_k, p_{(k+1) % n}]``.  It is *simple* when no two edges meet,
+except consecutive edges ``e_k, e_{k+1}``, and those only at their shared
+vertex.  :func:`find_intersection` decides this exactly in ``O(n log n)``
+expected time and, when the ring is not simple, names two edges that meet
+illegally.
+
+Exactness
+---------
+Every geometric decision is the exact sign of an orientation
+(:func:`convexrope._predicates.orient`, or :func:`~convexrope._predicates.
+diffprod_sign` on the same coordinates); the only other decisions compare raw
+coordinates (``x[i] < x[j]``, ``x[i] == x[j]``), which is exact too.  No
+intersection point is ever computed, and there is no epsilon.
+
+Algorithm
+---------
+1. A degenerate edge (``p_k == p_{k+1}``) is reported as ``(k, k+1)``.
+2. The vertices are sorted lexicographically by ``(x, y)``.  Two equal
+   neighbours ``u, w`` in that order are non-consecutive vertices at the same
+   point, so the edges ``u`` and ``w`` meet there; that pair is reported.  From
+   here on all vertices are distinct points: the lexicographic *rank* of a
+   vertex is a strict total order of points, which along any line is the
+   order along the line.
+3. The vertices are swept in rank order.  This is a vertical sweep line tilted
+   by an infinitesimal counter-clockwise angle, so vertical edges need no
+   special case.  The *start* of an edge is its endpoint of lower rank, its
+   *stop* the other one.  The *status* holds the edges that the sweep line
+   currently cuts, ordered from below to above, in a treap (array-backed, with
+   fixed pseudo-random priorities and an in-order linked list).  At vertex
+   ``v`` the edges ``e_in = (v-1, v)`` and ``e_out = (v, v+1)`` each start or
+   stop:
+
+   * one stops, one starts (a *pass-through* vertex): the starting edge takes
+     the status slot of the stopping one, in ``O(1)``;
+   * both stop: both are deleted (by handle; no comparison needed);
+   * both start: the first is placed by a binary search whose comparator is
+     ``orient(start[e], stop[e], v)`` for status edges ``e``; a zero there means
+     that ``v`` touches ``e`` and is reported.  The second goes right beside
+     the first, above or below as ``orient(v, stop[e_in], stop[e_out])`` says;
+     a zero means that the two fold back onto each other and is reported.
+
+   Every pair of edges that becomes adjacent in the status is tested exactly
+   for an illegal meeting (:func:`_meet_illegally`); the first one found is
+   returned.
+
+Correctness (sketch)
+--------------------
+Let ``p`` be the lexicographically smallest point where two edges meet
+illegally.  By induction over the events before ``p``: no status edge passes
+through an event vertex ``v < p`` (that would be an illegal meeting at ``v``),
+so every placement above is the geometric one, the status order is the order
+along the sweep line, and every adjacent pair of the status has been tested.
+Now the events at ``p``:
+
+* ``p`` is no vertex: the edges through ``p`` form a contiguous block of the
+  status just before ``p`` (nothing else gets arbitrarily close to ``p``).  Two
+  of them are adjacent, and meet illegally at ``p``: already reported.
+* ``p`` is the vertex ``v``: the status edges that pass through ``v`` or stop
+  at ``v`` again form a contiguous block just before ``v``.  Any two of them
+  meet illegally, except ``e_in, e_out`` when they do not fold back; so if
+  the block has two or more edges, an adjacent pair of it is illegal and was
+  already reported, unless the block is exactly ``{e_in, e_out}`` and they
+  are legal, in which case ``v`` is no illegal point.  Otherwise the block
+  is empty or one edge.  If it is one stopping edge, the meeting at ``v``
+  would need another edge through ``v``: impossible.  If it is one edge ``g``
+  through ``v`` and both edges start at ``v``, the binary search for the first
+  one meets ``g`` (a search in a consistently ordered tree meets the element
+  that compares equal to the key, if any) and reports the touch.  If the block
+  is empty, both edges start at ``v`` and the only possible illegal meeting is
+  their fold-back, which is reported.
+
+So the first illegal meeting is found no later than at the events of ``p``,
+before any decision on an inconsistent status could be taken.  Whatever the
+comparator answered, the treap operations are purely structural and always
+terminate.
+
+Everything here is plain ``@njit`` code over NumPy arrays (no closures, no
+``fastmath``), and it runs unchanged as Python with ``NUMBA_DISABLE_JIT=1``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from ._predicates import diffprod_sign, orient
+
+# Treap priorities come from a linear congruential generator modulo 2**31
+# (glibc's constants).  All its products stay below 2**62, so the arithmetic is
+# identical in numba's int64 and in Python's unbounded ints, and the period
+# 2**31 makes all priorities distinct.
+_LCG_MUL = 1103515245
+_LCG_ADD = 12345
+_LCG_MASK = 2**31 - 1
+_LCG_SEED = 20240607
+
+# One row of the status table per edge (node id == edge id), 64 bytes, so that
+# one step of the binary search touches a single cache line.  ``sx, sy`` and
+# ``tx, ty`` are the coordinates of the edge's start and stop vertex; ``lo`` /
+# ``hi`` the child subtrees below / above, ``par`` the parent, ``prev`` /
+# ``next`` the status edges just below / above (-1 for none); ``prio`` the heap
+# priority (a parent's is larger than its children's).
+_NODE = np.dtype(
+    [
+        ("sx", np.float64),
+        ("sy", np.float64),
+        ("tx", np.float64),
+        ("ty", np.float64),
+        ("lo", np.int32),
+        ("hi", np.int32),
+        ("par", np.int32),
+        ("prio", np.int32),
+        ("prev", np.int32),
+        ("next", np.int32),
+        ("pad", np.int32, (2,)),
+    ],
+    align=True,
+)
+
+# Links are int32.
+_MAX_N = 2**31 - 1
+
+
+# ---------------------------------------------------------------------------
+# Ordering of the vertices
+# ---------------------------------------------------------------------------
+
+
+@njit(cache=True)
+def _lex_order(x, y):
+    """Indices that sort the points lexicographically by ``(x, y)``.
+
+    Parameters
+    ----------
+    x, y : ndarray of float64
+        Vertex coordinates.
+
+    Returns
+    -------
+    ndarray of int64
+        Permutation ``order`` with ``(x, y)[order]`` lexicographically
+        non-decreasing.
+
+    Notes
+    -----
+    A merge sort by ``x``, then every run of equal ``x`` is sorted by ``y``.
+    Only exact comparisons of raw coordinates are involved, and the time is
+    ``O(n log n)`` whatever the ties.
+    """
+    n = x.shape[0]
+    order = np.argsort(x, kind="mergesort").astype(np.int64)
+    i = 0
+    while i < n:
+        j = i + 1
+        xi = x[order[i]]
+        while j < n and x[order[j]] == xi:
+            j += 1
+        if j - i > 1:
+            run = order[i:j].copy()
+            sub = np.argsort(y[run], kind="mergesort")
+            for k in range(j - i):
+                order[i + k] = run[sub[k]]
+        i = j
+    return order
+
+
+# ---------------------------------------------------------------------------
+# Exact pair test
+# ---------------------------------------------------------------------------
+
+
+@njit(cache=True)
+def _meet_illegally(x, y, rank, n, e, f):
+    """Whether edges ``e`` and ``f`` meet although a simple ring forbids it.
+
+    Parameters
+    ----------
+    x, y : ndarray of float64
+        Vertex coordinates.
+    rank : ndarray of int64
+        Lexicographic rank of every vertex.  All vertices must be distinct
+        points, so that along any line the rank order is the order on the line.
+    n : int
+        Number of vertices.
+    e, f : int
+        Edge indices.
+
+    Returns
+    -------
+    bool
+        For consecutive edges: whether they overlap in more than their shared
+        vertex (collinear and folding back).  For all other pairs: whether the
+        closed segments meet at all (crossing, touching or overlapping).
+    """
+    if e == f:
+        return False
+    a = e
+    b = e + 1 if e + 1 < n else 0
+    c = f
+    d = f + 1 if f + 1 < n else 0
+    # Consecutive edges: shared vertex s, far ends u and w.
+    if b == c or d == a:
+        if b == c:
+            s, u, w = b, a, d
+        else:
+            s, u, w = a, b, c
+        if orient(x, y, u, s, w) != 0:
+            return False
+        # Collinear: they overlap iff u and w lie on the same side of s along
+        # the line, i.e. on the same side of s in rank order.
+        return (rank[u] > rank[s]) == (rank[w] > rank[s])
+    # General pair of closed segments [a, b] and [c, d].
+    o1 = orient(x, y, a, b, c)
+    o2 = orient(x, y, a, b, d)
+    if o1 == o2 and o1 != 0:
+        return False  # c and d strictly on the same side of line ab
+    o3 = orient(x, y, c, d, a)
+    o4 = orient(x, y, c, d, b)
+    if o3 == o4 and o3 != 0:
+        return False  # a and b strictly on the same side of line cd
+    if o1 != 0 or o2 != 0 or o3 != 0 or o4 != 0:
+        # The lines are distinct, hence (as neither segment lies strictly on
+        # one side of the other's line) not parallel, and each segment reaches
+        # the other's line: both contain the common point of the lines.
+        return True
+    # All four points collinear: the segments meet iff their rank ranges
+    # (their ranges along the common line) overlap.
+    lo1 = min(rank[a], rank[b])
+    hi1 = max(rank[a], rank[b])
+    lo2 = min(rank[c], rank[d])
+    hi2 = max(rank[c], rank[d])
+    return max(lo1, lo2) <= min(hi1, hi2)
+
+
+# ---------------------------------------------------------------------------
+# Sweep status: a treap in a preallocated table (see ``_NODE``)
+# ---------------------------------------------------------------------------
+#
+# ``root`` is a one-element array so that the helpers can update it in place.
+
+
+@njit(cache=True)
+def _rotate_up(node, tree, root):
+    """Rotate ``node`` above its parent, keeping the in-order sequence."""
+    p = tree[node]["par"]
+    g = tree[p]["par"]
+    if tree[p]["lo"] == node:
+        # Right rotation: node's upper subtree becomes p's lower subtree.
+        t = tree[node]["hi"]
+        tree[p]["lo"] = t
+        if t != -1:
+            tree[t]["par"] = p
+        tree[node]["hi"] = p
+    else:
+        # Left rotation: node's lower subtree becomes p's upper subtree.
+        t = tree[node]["lo"]
+        tree[p]["hi"] = t
+        if t != -1:
+            tree[t]["par"] = p
+        tree[node]["lo"] = p
+    tree[p]["par"] = node
+    tree[node]["par"] = g
+    if g == -1:
+        root[0] = node
+    elif tree[g]["lo"] == p:
+        tree[g]["lo"] = node
+    else:
+        tree[g]["hi"] = node
+
+
+@njit(cache=True)
+def _link_and_lift(f, below, above, tree, root):
+    """Finish inserting the new leaf ``f`` between ``below`` and ``above``.
+
+    Threads ``f`` into the in-order list, then rotates it up until the heap
+    order of the priorities holds again.
+    """
+    tree[f]["prev"] = below
+    tree[f]["next"] = above
+    if below != -1:
+        tree[below]["next"] = f
+    if above != -1:
+        tree[above]["prev"] = f
+    prio = tree[f]["prio"]
+    while True:
+        p = tree[f]["par"]
+        if p == -1 or tree[p]["prio"] >= prio:
+            break
+        _rotate_up(f, tree, root)
+
+
+@njit(cache=True)
+def _insert(f, tree, root):
+    """Insert edge ``f`` into the status by a binary search.
+
+    Used for the first of two edges starting at a vertex ``c``; then no status
+    edge starts or stops at ``c``, so every status edge ``e`` is alive across
+    ``c`` (``start[e] < c < stop[e]`` in rank order).  ``f`` is above ``e`` iff
+    ``c`` lies left of the directed line ``start[e] -> stop[e]``, which points
+    rightwards in the tilted sweep frame.  If ``c`` lies on that line, it lies
+    on ``e``: a touch, which is an illegal meeting.
+
+    Parameters
+    ----------
+    f : int
+        Edge to insert.
+    tree : ndarray of ``_NODE``
+        Status table.
+    root : ndarray of int64, shape (1,)
+        Treap root.
+
+    Returns
+    -------
+    hit : int
+        A status edge through ``c`` (then nothing was inserted), else ``-1``.
+    below, above : int
+        The new neighbours of ``f`` in the status (``-1`` for none).
+    """
+    cx = tree[f]["sx"]
+    cy = tree[f]["sy"]
+    node = root[0]
+    parent = -1
+    below = -1
+    above = -1
+    go_up = False
+    # The in-order neighbours of the new leaf are the last nodes where the
+    # search turned upwards (below) and downwards (above).
+    while node != -1:
+        rec = tree[node]
+        ax = rec["sx"]
+        ay = rec["sy"]
+        # Sign of orient(start[node], stop[node], c).
+        s = diffprod_sign(rec["tx"], ax, cy, ay, rec["ty"], ay, cx, ax)
+        if s == 0:
+            return node, -1, -1
+        parent = node
+        if s > 0:
+            below = node
+            node = rec["hi"]
+            go_up = True
+        else:
+            above = node
+            node = rec["lo"]
+            go_up = False
+    tree[f]["par"] = parent
+    tree[f]["lo"] = -1
+    tree[f]["hi"] = -1
+    if parent == -1:
+        root[0] = f
+    elif go_up:
+        tree[parent]["hi"] = f
+    else:
+        tree[parent]["lo"] = f
+    _link_and_lift(f, below, above, tree, root)
+    return -1, below, above
+
+
+@njit(cache=True)
+def _insert_beside(anchor, f, up, tree, root):
+    """Insert ``f`` as the in-order neighbour of ``anchor`` (no comparisons).
+
+    Used for the second of two edges starting at the same vertex: no other
+    status edge passes through that vertex then, so the two are adjacent.
+
+    Parameters
+    ----------
+    anchor : int
+        Edge already in the status.
+    f : int
+        Edge to insert.
+    up : bool
+        Insert just above ``anchor`` (else just below).
+    tree, root : ndarray
+        Status table and treap root.
+
+    Returns
+    -------
+    below, above : int
+        The new neighbours of ``f`` in the status (``-1`` for none).
+    """
+    if up:
+        below = anchor
+        above = tree[anchor]["next"]
+        # Leftmost leaf slot of anchor's upper subtree.
+        node = tree[anchor]["hi"]
+        if node == -1:
+            parent = anchor
+            left_slot = False
+        else:
+            while tree[node]["lo"] != -1:
+                node = tree[node]["lo"]
+            parent = node
+            left_slot = True
+    else:
+        above = anchor
+        below = tree[anchor]["prev"]
+        # Rightmost leaf slot of anchor's lower subtree.
+        node = tree[anchor]["lo"]
+        if node == -1:
+            parent = anchor
+            left_slot = True
+        else:
+            while tree[node]["hi"] != -1:
+                node = tree[node]["hi"]
+            parent = node
+            left_slot = False
+    if left_slot:
+        tree[parent]["lo"] = f
+    else:
+        tree[parent]["hi"] = f
+    tree[f]["par"] = parent
+    tree[f]["lo"] = -1
+    tree[f]["hi"] = -1
+    _link_and_lift(f, below, above, tree, root)
+    return below, above
+
+
+@njit(cache=True)
+def _delete(e, tree, root):
+    """Remove edge ``e`` from the status (by handle, no comparisons).
+
+    Returns
+    -------
+    below, above : int
+        The former neighbours of ``e``, now adjacent (``-1`` for none).
+    """
+    below = tree[e]["prev"]
+    above = tree[e]["next"]
+    if below != -1:
+        tree[below]["next"] = above
+    if above != -1:
+        tree[above]["prev"] = below
+    # Rotate e down to a leaf, always lifting the child of larger priority.
+    while True:
+        lo = tree[e]["lo"]
+        hi = tree[e]["hi"]
+        if lo == -1 and hi == -1:
+            break
+        if lo == -1:
+            c = hi
+        elif hi == -1:
+            c = lo
+        elif tree[lo]["prio"] > tree[hi]["prio"]:
+            c = lo
+        else:
+            c = hi
+        _rotate_up(c, tree, root)
+    p = tree[e]["par"]
+    if p == -1:
+        root[0] = -1
+    elif tree[p]["lo"] == e:
+        tree[p]["lo"] = -1
+    else:
+        tree[p]["hi"] = -1
+    tree[e]["par"] = -1
+    return below, above
+
+
+@njit(cache=True)
+def _replace(old, new, tree, root):
+    """Put edge ``new`` into the status slot of edge ``old`` (``O(1)``).
+
+    Used at a vertex where ``old`` stops and ``new`` starts: once the sweep
+    reaches that vertex without a detection, no other status edge passes
+    through it (see the module docstring), so ``new`` belongs exactly where
+    ``old`` was.  ``new`` also takes over the priority of ``old``.
+
+    Returns
+    -------
+    below, above : int
+        The neighbours of ``new`` in the status (``-1`` for none).
+    """
+    src = tree[old]
+    dst = tree[new]
+    dst["lo"] = src["lo"]
+    dst["hi"] = src["hi"]
+    dst["par"] = src["par"]
+    dst["prio"] = src["prio"]
+    dst["prev"] = src["prev"]
+    dst["next"] = src["next"]
+    lo = dst["lo"]
+    if lo != -1:
+        tree[lo]["par"] = new
+    hi = dst["hi"]
+    if hi != -1:
+        tree[hi]["par"] = new
+    p = dst["par"]
+    if p == -1:
+        root[0] = new
+    elif tree[p]["lo"] == old:
+        tree[p]["lo"] = new
+    else:
+        tree[p]["hi"] = new
+    below = dst["prev"]
+    above = dst["next"]
+    if below != -1:
+        tree[below]["next"] = new
+    if above != -1:
+        tree[above]["prev"] = new
+    return below, above
+
+
+# ---------------------------------------------------------------------------
+# Public entry point
+# ---------------------------------------------------------------------------
+
+
+@njit(cache=True)
+def _pair(e, f):
+    """The pair ``(e, f)`` as ``(min, max)``."""
+    if e < f:
+        return e, f
+    return f, e
+
+
+@njit(cache=True)
+def find_intersection(x, y):
+    """Find two edges of a closed ring that meet illegally.
+
+    Parameters
+    ----------
+    x, y : ndarray of float64, shape (n,)
+        C-contiguous vertex coordinates, ``n >= 3``.  The ring is open: edge
+        ``k`` joins vertex ``k`` and vertex ``(k + 1) % n``; the first vertex
+        is not repeated at the end.
+
+    Returns
+    -------
+    a, b : int
+        ``(-1, -1)`` if the ring is simple.  Otherwise two edge indices
+        ``a < b`` of edges that meet although they must not: non-consecutive
+        edges that cross, touch or overlap, or consecutive edges that overlap
+        beyond their shared vertex (a spike folding back).  A degenerate edge
+        ``k`` (``p_k == p_{k+1}``) is reported as ``(k, (k + 1) % n)``
+        (sorted); these are checked first.
+
+    Raises
+    ------
+    ValueError
+        If ``n < 3``, ``n >= 2**31``, or ``x`` and ``y`` differ in length.
+
+    Notes
+    -----
+    Shamos–Hoey sweep in ``O(n log n)`` expected time (the status is a treap
+    with fixed pseudo-random priorities) and ``O(n)`` memory; all decisions
+    are exact.  See the module docstring for the algorithm and why it is
+    correct.  The pair returned is the first illegal pair met by the sweep,
+    which need not be the first in any other sense.
+    """
+    n = x.shape[0]
+    if n < 3:
+        raise ValueError("find_intersection needs at least 3 vertices")
+    if n > _MAX_N:
+        raise ValueError("find_intersection supports fewer than 2**31 vertices")
+    if y.shape[0] != n:
+        raise ValueError("x and y must have the same length")
+
+    # 1. Degenerate (zero-length) edges.
+    for k in range(n):
+        k1 = k + 1 if k + 1 < n else 0
+        if x[k] == x[k1] and y[k] == y[k1]:
+            return _pair(k, k1)
+
+    # 2. Lexicographic order and ranks.  Coincident vertices u, w are not
+    #    consecutive (step 1), so edges u and w are not consecutive either,
+    #    and both contain the common point.
+    order = _lex_order(x, y)
+    rank = np.empty(n, dtype=np.int64)
+    for t in range(n):
+        v = order[t]
+        rank[v] = t
+        if t > 0:
+            u = order[t - 1]
+            if x[u] == x[v] and y[u] == y[v]:
+                return _pair(u, v)
+
+    # Start / stop vertex of each edge (lower / higher rank), and the status
+    # table with the edges' coordinates and LCG priorities.
+    stop = np.empty(n, dtype=np.int64)
+    tree = np.empty(n, dtype=_NODE)
+    state = _LCG_SEED
+    for k in range(n):
+        k1 = k + 1 if k + 1 < n else 0
+        if rank[k] < rank[k1]:
+            a, b = k, k1
+        else:
+            a, b = k1, k
+        stop[k] = b
+        rec = tree[k]
+        rec["sx"] = x[a]
+        rec["sy"] = y[a]
+        rec["tx"] = x[b]
+        rec["ty"] = y[b]
+        rec["lo"] = -1
+        rec["hi"] = -1
+        rec["par"] = -1
+        rec["prev"] = -1
+        rec["next"] = -1
+        state = (state * _LCG_MUL + _LCG_ADD) & _LCG_MASK
+        rec["prio"] = state
+    root = np.full(1, -1, dtype=np.int64)
+
+    # 3. Sweep the vertices in rank order.  At vertex v, edge e_in = (v-1, v)
+    #    and edge e_out = (v, v+1) each start or stop.
+    for t in range(n):
+        v = order[t]
+        e_in = v - 1 if v > 0 else n - 1
+        e_out = v
+        in_stops = stop[e_in] == v
+        out_stops = stop[e_out] == v
+        if in_stops != out_stops:
+            # Pass-through vertex: the starting edge takes the slot of the
+            # stopping one (the two meet at v only, legally).
+            if in_stops:
+                f = e_out
+                below, above = _replace(e_in, e_out, tree, root)
+            else:
+                f = e_in
+                below, above = _replace(e_out, e_in, tree, root)
+            if below != -1 and _meet_illegally(x, y, rank, n, below, f):
+                return _pair(below, f)
+            if above != -1 and _meet_illegally(x, y, rank, n, f, above):
+                return _pair(f, above)
+        elif in_stops:
+            # Both stop here: delete both, testing each new adjacency.
+            for e in (e_in, e_out):
+                below, above = _delete(e, tree, root)
+                if below != -1 and above != -1:
+                    if _meet_illegally(x, y, rank, n, below, above):
+                        return _pair(below, above)
+        else:
+            # Both start here.  The first is placed by a binary search, which
+            # also catches a status edge through v (a touch).
+            hit, below, above = _insert(e_in, tree, root)
+            if hit != -1:
+                return _pair(hit, e_in)
+            if below != -1 and _meet_illegally(x, y, rank, n, below, e_in):
+                return _pair(below, e_in)
+            if above != -1 and _meet_illegally(x, y, rank, n, e_in, above):
+                return _pair(e_in, above)
+            # The second goes right beside the first, on the side its
+            # direction says; collinear directions mean a fold-back.
+            side = orient(x, y, v, stop[e_in], stop[e_out])
+            if side == 0:
+                return _pair(e_in, e_out)
+            below, above = _insert_beside(e_in, e_out, side > 0, tree, root)
+            if below != -1 and _meet_illegally(x, y, rank, n, below, e_out):
+                return _pair(below, e_out)
+            if above != -1 and _meet_illegally(x, y, rank, n, e_out, above):
+                return _pair(e_out, above)
+    return -1, -1
