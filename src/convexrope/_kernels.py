@@ -47,7 +47,7 @@ N_STATS = 5
 # take arrays into markedly slower loops (measured 3-4x).
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _turn(kx, ky, jx, jy, ix, iy):
     """Sign of the paper's CCW(k, j, i) in (-pi, pi] (Sec. V step 1).
 
@@ -62,13 +62,13 @@ def _turn(kx, ky, jx, jy, ix, iy):
     return 0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _upper(ax, ay, bx, by):
     """Whether the direction a -> b has its angle in (0, pi]."""
     return by > ay or (by == ay and bx < ax)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _add_turn(w, x, y, k, j, i):
     """Winding of direction j -> i reached from direction k -> j with winding w.
 
@@ -94,7 +94,7 @@ def _add_turn(w, x, y, k, j, i):
     return w
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _line_meets_segment(vx, vy, jx, jy, hx, hy, ix, iy):
     """The C code's ``xs`` test (Sec. V step 3, Fig. 9 case C).
 
@@ -311,7 +311,7 @@ def _grow_stack(hul, ang, sp):
     return h2, a2, cap
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _in_open_arc(jx, jy, ax, ay, sx, sy, bx, by):
     """Whether the direction p_j - p_s lies strictly inside the open arc that
     runs counterclockwise from direction p_a - p_j to direction p_b - p_j."""
@@ -326,7 +326,7 @@ def _in_open_arc(jx, jy, ax, ay, sx, sy, bx, by):
     return ad > 0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _crossing_first(jx, jy, ax, ay, bx, by, cx, cy, ex, ey):
     """Whether the ray's crossing with edge (a, b) comes before its crossing
     with edge (c, e).  Both edges cross the ray's line properly and do not
@@ -344,7 +344,7 @@ def _crossing_first(jx, jy, ax, ay, bx, by, cx, cy, ex, ey):
     return side != orient_xy(ax, ay, bx, by, jx, jy)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _before(jx, jy, k1, a1x, a1y, b1x, b1y, k2, a2x, a2y, b2x, b2y):
     """Whether hit 1 comes before hit 2 along the ray from j.  A hit is a
     vertex a (kind 2) or a proper crossing of the edge (a, b) (kind 3); both
@@ -365,7 +365,7 @@ def _before(jx, jy, k1, a1x, a1y, b1x, b1y, k2, a2x, a2y, b2x, b2y):
     return _crossing_first(jx, jy, a1x, a1y, b1x, b1y, a2x, a2y, b2x, b2y)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _scan_chain(x, y, j, s, first, last):
     """First hit, beyond p_j, of the ray from p_s through p_j with the chain
     of edges (first, first+1), ..., (last-1, last) (indices cyclic; x[n] is
@@ -434,7 +434,7 @@ def _scan_chain(x, y, j, s, first, last):
     return best_kind, best, examined
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def shoot(x, y, j, s, s2):
     """First boundary point on the ray from p_s through p_j, beyond p_j.
 
@@ -544,8 +544,9 @@ def scan_input(px, py):
 
 
 @njit(cache=True, nogil=True)
-def build_internal(px, py, scale, order):
-    """The internal CCW polygon (x, y) and its mirrored reversal (xq, yq),
+def build_internal(px, py, order):
+    """The internal CCW polygon (x, y) and its mirrored reversal (xq, yq)
+    from the scaled coordinates in the caller's order,
     each of length n + 1 with the closing copy of vertex 0."""
     n = order.shape[0]
     x = np.empty(n + 1)
@@ -554,8 +555,8 @@ def build_internal(px, py, scale, order):
     yq = np.empty(n + 1)
     for t in range(n):
         c = order[t]
-        x[t] = px[c] * scale
-        y[t] = py[c] * scale
+        x[t] = px[c]
+        y[t] = py[c]
     x[n] = x[0]
     y[n] = y[0]
     for q in range(n):
@@ -607,13 +608,16 @@ def contacts(x, y, src_p, src_q):
 
 
 @njit(cache=True, nogil=True)
-def assemble(px, py, order, input_ccw, ccw, cw, vis, js, kind_c, idx_c, kind_w, idx_w):
+def assemble(x, y, px, py, inv1, inv2, order, input_ccw, ccw, cw, vis, js,
+             kind_c, idx_c, kind_w, idx_w):
     """Everything in the caller's numbering, from the internal results.
 
     ``kind_w``/``idx_w`` are the CW-sense shooting results on the mirrored
-    polygon; they are mapped back here.  Hit points and clearances are
-    computed in the caller's own coordinates (floats are used only here, for
-    reported values).
+    polygon; they are mapped back here.  Reported floats (unit vectors, hit
+    points, clearances) are computed on the internal, power-of-two scaled
+    coordinates ``x, y`` (no overflow or underflow) and scaled back by
+    ``inv1 * inv2`` in two exact steps; vertices are reported with the
+    caller's own coordinates ``px, py``.
     """
     n = order.shape[0]
     visible = np.zeros(n, np.bool_)
@@ -641,6 +645,8 @@ def assemble(px, py, order, input_ccw, ccw, cw, vis, js, kind_c, idx_c, kind_w, 
     for q in range(js.shape[0]):
         t = js[q]
         c = order[t]
+        jx = x[t]
+        jy = y[t]
         for sense in range(2):
             if sense == 0:
                 src = ccw[t]
@@ -657,9 +663,8 @@ def assemble(px, py, order, input_ccw, ccw, cw, vis, js, kind_c, idx_c, kind_w, 
                     idx = (n - idx - 1) % n
                 elif kind == 1:
                     idx = (t - 1) % n
-            s = order[src]
-            dx = px[s] - px[c]
-            dy = py[s] - py[c]
+            dx = x[src] - jx
+            dy = y[src] - jy
             ln = np.sqrt(dx * dx + dy * dy)
             if sense == 0:
                 arc0[c, 0] = dx / ln
@@ -681,30 +686,33 @@ def assemble(px, py, order, input_ccw, ccw, cw, vis, js, kind_c, idx_c, kind_w, 
                 v = order[idx]
                 sh_edge[sense, c] = v
                 sh_vertex[sense, c] = v
-                hx = px[v]
-                hy = py[v]
+                sh_point[sense, c, 0] = px[v]
+                sh_point[sense, c, 1] = py[v]
+                hx = x[idx]
+                hy = y[idx]
             else:
                 e = idx
-                a = order[e]
-                b = order[(e + 1) % n]
-                sh_edge[sense, c] = a if input_ccw else b
-                # intersection of line (s, c) with edge (a, b), in floats
-                ux = px[c] - px[s]
-                uy = py[c] - py[s]
-                oa = ux * (py[a] - py[s]) - uy * (px[a] - px[s])
-                ob = ux * (py[b] - py[s]) - uy * (px[b] - px[s])
+                e1 = (e + 1) % n
+                sh_edge[sense, c] = order[e] if input_ccw else order[e1]
+                # intersection of line (src, j) with edge (e, e1), in floats
+                sx = x[src]
+                sy = y[src]
+                ux = jx - sx
+                uy = jy - sy
+                oa = ux * (y[e] - sy) - uy * (x[e] - sx)
+                ob = ux * (y[e1] - sy) - uy * (x[e1] - sx)
                 tt = oa / (oa - ob)
                 if tt < 0.0:
                     tt = 0.0
                 elif tt > 1.0:
                     tt = 1.0
-                hx = px[a] + tt * (px[b] - px[a])
-                hy = py[a] + tt * (py[b] - py[a])
-            sh_point[sense, c, 0] = hx
-            sh_point[sense, c, 1] = hy
-            ddx = hx - px[c]
-            ddy = hy - py[c]
-            sh_clear[sense, c] = np.sqrt(ddx * ddx + ddy * ddy)
+                hx = x[e] + tt * (x[e1] - x[e])
+                hy = y[e] + tt * (y[e1] - y[e])
+                sh_point[sense, c, 0] = hx * inv1 * inv2
+                sh_point[sense, c, 1] = hy * inv1 * inv2
+            ddx = hx - jx
+            ddy = hy - jy
+            sh_clear[sense, c] = np.sqrt(ddx * ddx + ddy * ddy) * inv1 * inv2
     return (
         visible, ccw_source, cw_source, raw_ccw, raw_cw, arc0, arc1,
         sh_edge, sh_vertex, sh_point, sh_clear,

@@ -29,7 +29,7 @@ _ERRBOUND = (3.0 + 16.0 * _EPS) * _EPS
 _SPLITTER = 2.0**27 + 1.0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _two_sum(a, b):
     x = a + b
     bv = x - a
@@ -37,14 +37,14 @@ def _two_sum(a, b):
     return x, (a - av) + (b - bv)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _split(a):
     c = _SPLITTER * a
     hi = c - (c - a)
     return hi, a - hi
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _two_product(a, b):
     x = a * b
     ahi, alo = _split(a)
@@ -93,7 +93,7 @@ def _exact_sign(a, b, c, d, e, f, g, h):
     return 0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def diffprod_sign(a, b, c, d, e, f, g, h):
     """Exact sign of ``(a-b)*(c-d) - (e-f)*(g-h)``."""
     left = (a - b) * (c - d)
@@ -107,26 +107,26 @@ def diffprod_sign(a, b, c, d, e, f, g, h):
     return _exact_sign(a, b, c, d, e, f, g, h)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def orient(x, y, i, j, k):
     """Sign of the turn i -> j -> k: +1 left (CCW), -1 right, 0 collinear."""
     return diffprod_sign(x[j], x[i], y[k], y[i], y[j], y[i], x[k], x[i])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def cross4(x, y, a, b, c, d):
     """Exact sign of cross(p_b - p_a, p_d - p_c)."""
     return diffprod_sign(x[b], x[a], y[d], y[c], y[b], y[a], x[d], x[c])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def dot4(x, y, a, b, c, d):
     """Exact sign of dot(p_b - p_a, p_d - p_c)."""
     # (bx-ax)(dx-cx) + (by-ay)(dy-cy) = (bx-ax)(dx-cx) - (ay-by)(dy-cy)
     return diffprod_sign(x[b], x[a], x[d], x[c], y[a], y[b], y[d], y[c])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def orient_pts(ax, ay, bx, by, cx, cy):
     """Sign of orient2d for explicit coordinates."""
     return diffprod_sign(bx, ax, cy, ay, by, ay, cx, ax)
@@ -137,19 +137,19 @@ def orient_pts(ax, ay, bx, by, cx, cy):
 # than helpers that take scalars.
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def orient_xy(ax, ay, bx, by, cx, cy):
     """Sign of the turn a -> b -> c: +1 left (CCW), -1 right, 0 collinear."""
     return diffprod_sign(bx, ax, cy, ay, by, ay, cx, ax)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def cross_xy(ax, ay, bx, by, cx, cy, dx, dy):
     """Exact sign of cross(b - a, d - c)."""
     return diffprod_sign(bx, ax, dy, cy, by, ay, dx, cx)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def dot_xy(ax, ay, bx, by, cx, cy, dx, dy):
     """Exact sign of dot(b - a, d - c)."""
     return diffprod_sign(bx, ax, dx, cx, ay, by, dy, cy)

@@ -53,7 +53,7 @@ class Prepared:
     y: np.ndarray
     xq: np.ndarray  # mirrored (y -> -y) and reversed: CCW again, length n + 1
     yq: np.ndarray
-    scale: float  # the internal coordinates are points * scale
+    inv: tuple  # (a, b): caller coordinates are internal ones * a * b (exact)
     holes: int  # interior rings of a shapely polygon that were ignored
 
 
@@ -124,15 +124,20 @@ def prepare(vertices, validate: bool = True) -> Prepared:
             f"times smaller than the largest ({amax:.3g}): the exact predicates cannot "
             "span that range; round it to 0 or rescale the part"
         )
-    # Scale by a power of two (exact) so that max |coordinate| is in [0.5, 1).
+    # Scale by a power of two (exact, in two steps so that subnormal input
+    # can be scaled up) so that max |coordinate| is in [0.5, 1).  Every
+    # decision below is made on the scaled coordinates.
     _, e = math.frexp(amax)
-    scale = math.ldexp(1.0, -e)
+    s1 = math.ldexp(1.0, -e // 2)
+    s2 = math.ldexp(1.0, -e - (-e // 2))
+    xs = px * s1 * s2
+    ys = py * s1 * s2
 
     # Start vertex: lexicographically smallest (a strict convex-hull corner,
     # whatever the tie-breaking in the caller's order).
     k = int(k)
     kp, kn = (k - 1) % n, (k + 1) % n
-    o = orient_xy(px[kp], py[kp], px[k], py[k], px[kn], py[kn])
+    o = orient_xy(xs[kp], ys[kp], xs[k], ys[k], xs[kn], ys[kn])
     if o == 0:
         raise InvalidPolygonError(
             f"vertices {kp}, {k}, {kn} are collinear at the extreme vertex {k}: the "
@@ -140,16 +145,17 @@ def prepare(vertices, validate: bool = True) -> Prepared:
         )
     input_ccw = o > 0
     if validate:
-        a, b = find_intersection(px, py)
+        a, b = find_intersection(xs, ys)
         if a >= 0:
             raise InvalidPolygonError(_intersection_message(pts, int(a), int(b)))
     ar = np.arange(n, dtype=np.int64)
     order = (k + ar) % n if input_ccw else (k - ar) % n
-    x, y, xq, yq = build_internal(px, py, scale, order)
+    x, y, xq, yq = build_internal(xs, ys, order)
+    inv = (1.0 / s1, 1.0 / s2)
     pts = np.ascontiguousarray(pts)
     for arr in (pts, order):
         arr.setflags(write=False)
-    return Prepared(pts, n, order, bool(input_ccw), x, y, xq, yq, scale, holes)
+    return Prepared(pts, n, order, bool(input_ccw), x, y, xq, yq, inv, holes)
 
 
 def _intersection_message(pts: np.ndarray, a: int, b: int) -> str:

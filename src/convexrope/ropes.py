@@ -333,8 +333,9 @@ def _analyse(prep: Prepared) -> Ropes:
         visible, ccw_source, cw_source, raw_ccw, raw_cw, arc0, arc1,
         sh_edge, sh_vertex, sh_point, sh_clear,
     ) = K.assemble(
-        np.ascontiguousarray(P[:, 0]), np.ascontiguousarray(P[:, 1]), order,
-        prep.input_ccw, ccw, cw, vis, js, kind_c, idx_c, kind_w, idx_w,
+        prep.x, prep.y, np.ascontiguousarray(P[:, 0]), np.ascontiguousarray(P[:, 1]),
+        prep.inv[0], prep.inv[1], order, prep.input_ccw, ccw, cw, vis, js,
+        kind_c, idx_c, kind_w, idx_w,
     )
     corner = K.hull_corners(prep.x, prep.y, hull_p)
     hb = order[hull_p]
