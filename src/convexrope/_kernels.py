@@ -230,6 +230,8 @@ def rope_pass(x, y, stats):
             if tv < 0:
                 break
             if tv == 0:
+                if sp > 2 * n + 8:
+                    raise ValueError("convex path overflow: the polygon is not simple")
                 # i lies straight on beyond v, on the ray from j through v:
                 # the rope to i passes through v, so v is i's source (the
                 # nearest vertex on the bounding ray).  The paper stops here
@@ -269,6 +271,8 @@ def rope_pass(x, y, stats):
                     kill -= 1
             else:
                 # Case A: stack_sp is wrong; extend the path through v.
+                if sp > 2 * n + 8:
+                    raise ValueError("convex path overflow: the polygon is not simple")
                 if sp + 3 >= cap:
                     hul, ang, cap = _grow_stack(hul, ang, sp)
                 ang[sp + 1] = _add_turn(ang[sp], x, y, hul[sp - 1], j, v)
@@ -666,6 +670,8 @@ def assemble(x, y, px, py, inv1, inv2, order, input_ccw, ccw, cw, vis, js,
             dx = x[src] - jx
             dy = y[src] - jy
             ln = np.sqrt(dx * dx + dy * dy)
+            if ln == 0.0:  # only on untrusted non-simple input (validate=False)
+                ln = np.nan
             if sense == 0:
                 arc0[c, 0] = dx / ln
                 arc0[c, 1] = dy / ln

@@ -81,6 +81,8 @@ def _coerce(vertices) -> tuple[np.ndarray, int]:
         raise InvalidPolygonError(
             f"vertices must be an (n, 2) array of numbers: {exc}"
         ) from None
+    if pts.size == 0:
+        raise InvalidPolygonError("a polygon needs at least 3 distinct vertices, got 0")
     if pts.ndim != 2 or pts.shape[1] != 2:
         raise InvalidPolygonError(
             f"vertices must have shape (n, 2), got shape {tuple(pts.shape)}"

@@ -9,7 +9,7 @@ from typing import Literal, NamedTuple
 import numpy as np
 
 from . import _kernels as K
-from ._validate import Prepared, prepare
+from ._validate import InvalidPolygonError, Prepared, prepare
 
 Sense = Literal["ccw", "cw"]
 
@@ -286,7 +286,13 @@ def ropes(vertices, *, validate: bool = True) -> Ropes:
     0.0
     """
     prep = prepare(vertices, validate=validate)
-    return _analyse(prep)
+    try:
+        return _analyse(prep)
+    except ValueError as exc:  # raised by the kernels only on non-simple input
+        raise InvalidPolygonError(
+            f"{exc}; the analysis needs a simple polygon (run with validate=True to "
+            "find the edges that meet)"
+        ) from None
 
 
 _POOL = None

@@ -1,0 +1,78 @@
+"""The paper's own test (Sec. VI): random polygons of 53 or 58 sides.
+
+Peshkin and Sanderson ran their algorithm "on 25 000 randomly generated
+polygons, each having 53 or 58 sides" and found no errors.  We run the same
+number against the exact brute-force oracle (``tests/naive.py``) and compare
+every field: hull, visibility, both sources, arcs, shadow edges, hit points
+and clearances.  Each polygon is also checked in reverse order.
+
+Run from the repository root::
+
+    python tests/paper_test.py            # 25,000 polygons, both cores
+    python tests/paper_test.py --count 2000 --jobs 1
+
+Exit status 0 means zero disagreements.  CI runs 2,000 of them through
+``tests/test_paper.py``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+if HERE not in sys.path:
+    sys.path.insert(0, HERE)
+
+
+def run_range(start: int, stop: int, seed: int = 1986) -> list[str]:
+    import random
+
+    import polygons as G
+    from compare import disagreements
+
+    import convexrope
+
+    failures = []
+    for k in range(start, stop):
+        pts = G.paper_random(random.Random(f"{seed}-{k}"))
+        for variant in (pts, pts[::-1]):
+            d = disagreements(variant, convexrope.ropes(variant))
+            if d:
+                failures.append(f"polygon {k} ({len(pts)} sides): {d[0]}")
+                break
+    return failures
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--count", type=int, default=25_000)
+    ap.add_argument("--seed", type=int, default=1986)
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    args = ap.parse_args(argv)
+    t0 = time.perf_counter()
+    if args.jobs > 1:
+        from concurrent.futures import ProcessPoolExecutor
+
+        chunk = max(1, args.count // (args.jobs * 8))
+        ranges = [(a, min(a + chunk, args.count)) for a in range(0, args.count, chunk)]
+        failures = []
+        with ProcessPoolExecutor(args.jobs) as ex:
+            for f in ex.map(run_range, *zip(*ranges), [args.seed] * len(ranges)):
+                failures.extend(f)
+    else:
+        failures = run_range(0, args.count, args.seed)
+    dt = time.perf_counter() - t0
+    for f in failures[:20]:
+        print(f)
+    print(
+        f"{args.count} random 53/58-gons (and their reversals) against the oracle: "
+        f"{len(failures)} disagreements in {dt:.1f} s"
+    )
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
