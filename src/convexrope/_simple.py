@@ -516,7 +516,7 @@ def _pair(e, f):
     return f, e
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def find_intersection(x, y):
     """Find two edges of a closed ring that meet illegally.
 

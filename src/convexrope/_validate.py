@@ -93,6 +93,10 @@ def _coerce(vertices) -> tuple[np.ndarray, int]:
 def prepare(vertices, validate: bool = True) -> Prepared:
     """Check ``vertices`` and build the internal polygon.
 
+    With ``validate=True`` this includes the exact simplicity check; the shell
+    may instead call :func:`prepare` with ``validate=False`` and run
+    :func:`check_simple` itself (on a second thread for large inputs).
+
     Raises
     ------
     InvalidPolygonError
@@ -146,10 +150,6 @@ def prepare(vertices, validate: bool = True) -> Prepared:
             "polygon has zero area there or its edges overlap"
         )
     input_ccw = o > 0
-    if validate:
-        a, b = find_intersection(xs, ys)
-        if a >= 0:
-            raise InvalidPolygonError(_intersection_message(pts, int(a), int(b)))
     ar = np.arange(n, dtype=np.int64)
     order = (k + ar) % n if input_ccw else (k - ar) % n
     x, y, xq, yq = build_internal(xs, ys, order)
@@ -157,7 +157,31 @@ def prepare(vertices, validate: bool = True) -> Prepared:
     pts = np.ascontiguousarray(pts)
     for arr in (pts, order):
         arr.setflags(write=False)
-    return Prepared(pts, n, order, bool(input_ccw), x, y, xq, yq, inv, holes)
+    prep = Prepared(pts, n, order, bool(input_ccw), x, y, xq, yq, inv, holes)
+    if validate:
+        check_simple(prep)
+    return prep
+
+
+def simplicity_fault(prep: Prepared):
+    """Run the exact simplicity sweep; the two offending caller edges or None."""
+    n = prep.n
+    a, b = find_intersection(prep.x[:n], prep.y[:n])
+    if a < 0:
+        return None
+    # internal edge e joins internal vertices e, e+1: the caller's edge index
+    def caller_edge(e):
+        return int(prep.order[e] if prep.input_ccw else prep.order[(e + 1) % n])
+
+    ea, eb = sorted((caller_edge(int(a)), caller_edge(int(b))))
+    return ea, eb
+
+
+def check_simple(prep: Prepared) -> None:
+    """Raise :class:`InvalidPolygonError` unless the ring is simple."""
+    fault = simplicity_fault(prep)
+    if fault is not None:
+        raise InvalidPolygonError(_intersection_message(prep.points, *fault))
 
 
 def _intersection_message(pts: np.ndarray, a: int, b: int) -> str:

@@ -9,7 +9,13 @@ from typing import Literal, NamedTuple
 import numpy as np
 
 from . import _kernels as K
-from ._validate import InvalidPolygonError, Prepared, prepare
+from ._validate import (
+    InvalidPolygonError,
+    Prepared,
+    _intersection_message,
+    prepare,
+    simplicity_fault,
+)
 
 Sense = Literal["ccw", "cw"]
 
@@ -285,38 +291,63 @@ def ropes(vertices, *, validate: bool = True) -> Ropes:
     >>> float(r.ccw_shadow.clearance[3])
     0.0
     """
-    prep = prepare(vertices, validate=validate)
-    try:
-        return _analyse(prep)
-    except ValueError as exc:  # raised by the kernels only on non-simple input
-        raise InvalidPolygonError(
-            f"{exc}; the analysis needs a simple polygon (run with validate=True to "
-            "find the edges that meet)"
-        ) from None
+    prep = prepare(vertices, validate=False)
+    fault = None
+    if validate and prep.n >= _PARALLEL_MIN_N:
+        # the exact simplicity sweep runs on the second core meanwhile
+        fut = _pool().submit(simplicity_fault, prep)
+        try:
+            result = _analyse(prep, threads=False)
+        except ValueError:
+            result = None
+        fault = fut.result()
+    else:
+        if validate:
+            fault = simplicity_fault(prep)
+        result = None
+        if fault is None:
+            try:
+                result = _analyse(prep)
+            except ValueError as exc:  # raised by the kernels on non-simple input
+                raise InvalidPolygonError(
+                    f"{exc}; the analysis needs a simple polygon (run with validate=True "
+                    "to find the edges that meet)"
+                ) from None
+    if fault is not None:
+        raise InvalidPolygonError(_intersection_message(prep.points, *fault))
+    if result is None:  # pragma: no cover - the kernels only fail on non-simple input
+        raise InvalidPolygonError("the analysis needs a simple polygon")
+    return result
 
 
 _POOL = None
 _PARALLEL_MIN_N = 20_000
 
 
-def _pair(f, args_a, args_b, n):
-    """Run two independent kernel calls, on two threads for large inputs
-    (the kernels release the GIL)."""
+def _pool():
     global _POOL
-    if n < _PARALLEL_MIN_N:
-        return f(*args_a), f(*args_b)
     if _POOL is None:
         from concurrent.futures import ThreadPoolExecutor
 
         _POOL = ThreadPoolExecutor(max_workers=2, thread_name_prefix="convexrope")
-    fut = _POOL.submit(f, *args_b)
+    return _POOL
+
+
+def _pair(f, args_a, args_b, threads):
+    """Run two independent kernel calls, on two threads when asked (the
+    kernels release the GIL)."""
+    if not threads:
+        return f(*args_a), f(*args_b)
+    fut = _pool().submit(f, *args_b)
     ra = f(*args_a)
     return ra, fut.result()
 
 
-def _analyse(prep: Prepared) -> Ropes:
+def _analyse(prep: Prepared, threads: bool | None = None) -> Ropes:
     n = prep.n
     order = prep.order
+    if threads is None:
+        threads = n >= _PARALLEL_MIN_N
     st_ccw = np.zeros(K.N_STATS, np.int64)
     st_cw = np.zeros(K.N_STATS, np.int64)
     st_sh = np.zeros(K.N_STATS, np.int64)
@@ -324,7 +355,7 @@ def _analyse(prep: Prepared) -> Ropes:
     # Sec. VI / heart.c: the CCW pass, and the CW pass as the CCW pass on the
     # mirrored (y -> -y), reversed polygon.
     (src_p, hull_p), (src_q, _) = _pair(
-        K.rope_pass, (prep.x, prep.y, st_ccw), (prep.xq, prep.yq, st_cw), n
+        K.rope_pass, (prep.x, prep.y, st_ccw), (prep.xq, prep.yq, st_cw), threads
     )
     ccw, cw, vis, js = K.contacts(prep.x, prep.y, src_p, src_q)
     jq = (n - js) % n
@@ -332,7 +363,7 @@ def _analyse(prep: Prepared) -> Ropes:
         K.shoot_all,
         (prep.x, prep.y, js, ccw[js], cw[js], st_sh),
         (prep.xq, prep.yq, jq, (n - cw[js]) % n, (n - ccw[js]) % n, st_sh2),
-        n,
+        threads,
     )
     P = prep.points
     (
