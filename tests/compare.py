@@ -5,7 +5,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-
 from naive import oracle
 
 
@@ -54,7 +53,8 @@ def disagreements(points, r, o=None) -> list[str]:
                 continue
             if int(sh.edge[j]) not in rec["edges"]:
                 out.append(
-                    f"{sense} shadow of {j}: engine edge {sh.edge[j]}, oracle {sorted(rec['edges'])}"
+                    f"{sense} shadow of {j}: engine edge {sh.edge[j]}, "
+                    f"oracle {sorted(rec['edges'])}"
                 )
                 continue
             want = math.sqrt(float(rec["clearance2"]))

@@ -60,7 +60,9 @@ def main(argv=None) -> int:
         ranges = [(a, min(a + chunk, args.count)) for a in range(0, args.count, chunk)]
         failures = []
         with ProcessPoolExecutor(args.jobs) as ex:
-            for f in ex.map(run_range, *zip(*ranges), [args.seed] * len(ranges)):
+            starts = [a for a, _ in ranges]
+            stops = [b for _, b in ranges]
+            for f in ex.map(run_range, starts, stops, [args.seed] * len(ranges)):
                 failures.extend(f)
     else:
         failures = run_range(0, args.count, args.seed)

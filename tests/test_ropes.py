@@ -202,11 +202,10 @@ def _sym_polys():
         yield GENERATORS[gen](R)
 
 
-def _relabel(r, perm):
-    """Results of a relabelled polygon, mapped back: perm[new] = old."""
-    inv = np.empty_like(perm)
-    inv[perm] = np.arange(len(perm))
-    return inv
+def _back(a, old):
+    """Map vertex indices of a relabelled polygon back (-1 stays -1)."""
+    a = np.asarray(a)
+    return np.where(a < 0, -1, old[a % len(old)])
 
 
 def test_rotating_start_vertex():
@@ -216,14 +215,10 @@ def test_rotating_start_vertex():
         s = n // 3 + 1
         q = pts[s:] + pts[:s]
         r = convexrope.ropes(q)
-        old = lambda v: -1 if v < 0 else (v + s) % n  # noqa: E731
-        assert [old(v) for v in r.ccw_source.tolist()] == [
-            base.ccw_source[(j + s) % n] for j in range(n)
-        ]
-        assert [old(v) for v in r.cw_source.tolist()] == [
-            base.cw_source[(j + s) % n] for j in range(n)
-        ]
-        assert sorted(old(v) for v in r.hull.tolist()) == sorted(base.hull.tolist())
+        old = (np.arange(n) + s) % n  # new index -> old index
+        assert _back(r.ccw_source, old).tolist() == np.roll(base.ccw_source, -s).tolist()
+        assert _back(r.cw_source, old).tolist() == np.roll(base.cw_source, -s).tolist()
+        assert sorted(_back(r.hull, old).tolist()) == sorted(base.hull.tolist())
         np.testing.assert_allclose(
             r.ccw_shadow.clearance, np.roll(base.ccw_shadow.clearance, -s), rtol=1e-12
         )
@@ -234,13 +229,12 @@ def test_reversing_keeps_geometric_senses():
         base = convexrope.ropes(pts)
         n = len(pts)
         r = convexrope.ropes(pts[::-1])
-        old = lambda v: -1 if v < 0 else n - 1 - v  # noqa: E731
-        for j in range(n):
-            assert old(r.ccw_source[j]) == base.ccw_source[n - 1 - j]
-            assert old(r.cw_source[j]) == base.cw_source[n - 1 - j]
-            assert r.ccw_shadow.clearance[j] == pytest.approx(
-                base.ccw_shadow.clearance[n - 1 - j], rel=1e-12, nan_ok=True
-            )
+        old = n - 1 - np.arange(n)
+        assert _back(r.ccw_source, old).tolist() == base.ccw_source[::-1].tolist()
+        assert _back(r.cw_source, old).tolist() == base.cw_source[::-1].tolist()
+        np.testing.assert_allclose(
+            r.ccw_shadow.clearance, base.ccw_shadow.clearance[::-1], rtol=1e-12
+        )
 
 
 def test_mirror_swaps_senses():

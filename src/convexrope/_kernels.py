@@ -477,11 +477,14 @@ def shoot(x, y, j, s, s2):
     sy = y[s]
     if not _in_open_arc(jx, jy, x[jp], y[jp], sx, sy, x[jn], y[jn]):
         return 1, j, 0
-    if _in_open_arc(jx, jy, sx, sy, sx, sy, x[s2], y[s2]):
+    # d is antiparallel to the direction of s, so the free arc (from the
+    # direction of s CCW to that of s2) contains d exactly when it is wider
+    # than pi, and d runs along the lid (j, s2) exactly when it is pi.
+    ab = cross_xy(jx, jy, sx, sy, jx, jy, x[s2], y[s2])
+    if ab < 0:
         return 0, -1, 0
-    # Along the CW source direction (the cardioid is straight at j): the ray
-    # runs along the lid and first meets s2.
-    if cross_xy(sx, sy, jx, jy, jx, jy, x[s2], y[s2]) == 0:
+    if ab == 0:
+        # the cardioid is straight at j: the ray runs along the lid to s2
         return 2, s2 % n, 0
     if s % n != jp and _in_open_arc(jx, jy, x[jp], y[jp], sx, sy, sx, sy):
         return _scan_chain(x, y, j, s, s, jp)
