@@ -342,3 +342,31 @@ def test_fraction_exact_float_inputs():
     r = convexrope.ropes(pts)
     assert disagreements(pts, r) == []
     assert Fraction(r.vertices[4][0]) == Fraction(0.3 + 2**-50)
+
+
+# --------------------------------------------------------------------------
+# the certificate checker itself can fail
+# --------------------------------------------------------------------------
+
+
+def test_check_ropes_catches_corruption():
+    import dataclasses
+
+    from convexrope.testing import CertificateError
+
+    pts = G.FIXTURES["spiral"]
+    r = convexrope.ropes(pts)
+    check_ropes(r, full=True)
+    vis = np.flatnonzero(r.visible & ~np.isin(np.arange(r.n), r.hull_boundary))
+    j = int(vis[0]) if vis.size else int(np.flatnonzero(r.visible)[1])
+    bad_src = r.ccw_source.copy()
+    bad_src[j] = (j + 2) % r.n
+    with pytest.raises(CertificateError):
+        check_ropes(dataclasses.replace(r, ccw_source=bad_src), full=True)
+    bad_hull = np.append(r.hull, r.hidden[:1]) if r.hidden.size else r.hull[:-1]
+    with pytest.raises(CertificateError):
+        check_ropes(dataclasses.replace(r, hull=bad_hull))
+    bad_vis = r.visible.copy()
+    bad_vis[r.hidden[0]] = True
+    with pytest.raises(CertificateError):
+        check_ropes(dataclasses.replace(r, visible=bad_vis))
