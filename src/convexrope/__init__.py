@@ -6,8 +6,10 @@ polygon: the convex rope algorithm", IEEE Trans. Robotics and Automation 2(1),
 """
 
 from ._validate import InvalidPolygonError
+from .grasps import Grasp, Grasps, Gripper, Surfaces, grasps, surfaces
 from .ropes import Ropes, Shadow, ropes
 
 __version__ = "0.1.0"
 
-__all__ = ["InvalidPolygonError", "Ropes", "Shadow", "ropes", "__version__"]
+__all__ = ["InvalidPolygonError", "Ropes", "Shadow", "ropes", "__version__",
+           "Gripper", "Grasp", "Grasps", "grasps", "surfaces", "Surfaces"]

@@ -250,6 +250,20 @@ class Ropes:  # noqa: PLR0904
         d["holes_ignored"] = self.holes_ignored
         return d
 
+    def to_json(self, indent: int | None = None) -> str:
+        """The result as a JSON document of the versioned schema
+        (``convexrope/schema/convexrope.schema.json``, kind ``ropes``)."""
+        from ._json import ropes_to_json
+
+        return ropes_to_json(self, indent)
+
+    @property
+    def surfaces(self):
+        """The reachable grasping surfaces (:func:`convexrope.grasps.surfaces`)."""
+        from .grasps import surfaces
+
+        return surfaces(self)
+
 
 def _stats_dict(a: np.ndarray) -> dict:
     return {name: int(a[k]) for k, name in enumerate(_STAT_NAMES)}
