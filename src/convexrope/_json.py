@@ -1,0 +1,318 @@
+"""The versioned JSON documents of convexrope (schema: ``schema/convexrope.schema.json``).
+
+Every JSON the command line prints is one *document*::
+
+    {"schema_version": "1.0",
+     "kind": "ropes" | "grasps" | "demo" | "polygons" | "formats" | "mesh" | "image",
+     "convexrope_version": "...", ...}
+
+Polygon documents (``polygons``, ``ropes``, ``grasps``, ``demo``) hold
+``"results": [ {one result per polygon}, ... ]``.  A result names the polygon
+(``index``, ``name``, ``source``, ``format``, ``properties``), holds it
+(``polygon``: ``vertices``, ``n``, ``holes_ignored``) and either the analysis
+(``ropes``, ``grasps``) or an ``error`` (``type``, ``message``, ``line``,
+``column``, ``offset``).  ``formats`` lists the file formats (``formats``,
+``units``).
+
+Part documents have no ``results``:
+
+* ``mesh`` (``convexrope mesh``, :meth:`convexrope.slicing.MeshAnalysis.to_dict`):
+  ``mesh`` (source, faces, vertices, watertight, bounds, area, volume,
+  units), ``mode``, ``frame_convention``, ``planes`` (each: ``label``,
+  ``origin``, ``u``, ``v``, ``normal``, ``offset`` and the 4x4 plane-to-world
+  ``matrix``), ``extrusion`` (or ``null``), ``options`` (with the
+  ``gripper``), ``warnings``, ``sections`` (each: its plane, ``polygon`` in
+  the plane's 2D frame, ``polygon_3d``, ``holes``, ``area``, ``extrusion``,
+  the ``ropes`` record of a ``ropes`` result and its ``grasps`` lifted to
+  3D) and ``grasps``: every lifted grasp of every section, best first, with
+  its ``rank``.  A lifted grasp has ``pose``, the 4x4 gripper pose (columns:
+  closing axis, approach x closing, approach, grasp point; last row
+  ``[0, 0, 0, 1]``), ``width``, 3D points and vectors, and ``grasp_2d``: the
+  planar grasp record of a ``grasps`` result.
+* ``image`` (``convexrope image``, :meth:`convexrope.images.ImageAnalysis.to_dict`):
+  ``source``, ``shape`` ([rows, cols]), ``coordinates``, ``scale``, ``unit``,
+  ``segmentation``, ``options`` (with the ``gripper``), ``warnings`` and
+  ``contours`` (each: ``polygon`` in output units, ``polygon_px``,
+  simplification and piece facts, ``visible``, the ``ropes`` record and the
+  planar ``grasps`` records).
+
+Conventions: arrays are per vertex in the caller's numbering (for a section
+or contour: its own numbering); ``null`` is an absent value (a hidden
+vertex's arc, a ray that escapes); an infinite number is the string ``"inf"``
+(``"-inf"``), since JSON has no infinity.
+
+:func:`from_json` reads a document back: the polygons, re-analysed.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from functools import lru_cache
+
+import numpy as np
+
+from . import __version__
+
+SCHEMA_VERSION = "1.0"
+SCHEMA_FILE = "convexrope.schema.json"
+SCHEMA_ID = "urn:convexrope:schema:1.0"
+KINDS = ("polygons", "ropes", "grasps", "demo", "formats", "mesh", "image")
+#: The kinds whose documents hold ``results`` (one per polygon).
+RESULT_KINDS = ("polygons", "ropes", "grasps", "demo")
+
+
+def jsonable(obj):
+    """``obj`` with numpy values as Python ones, tuples as lists, NaN as
+    ``None`` and infinities as ``"inf"`` / ``"-inf"``."""
+    if isinstance(obj, dict):
+        return {str(k): jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [jsonable(v) for v in obj]
+    if isinstance(obj, np.ndarray):
+        return jsonable(obj.tolist())
+    if isinstance(obj, (bool, np.bool_)):
+        return bool(obj)
+    if isinstance(obj, (int, np.integer)):
+        return int(obj)
+    if isinstance(obj, (float, np.floating)):
+        v = float(obj)
+        if v != v:
+            return None
+        if math.isinf(v):
+            return "inf" if v > 0 else "-inf"
+        return v
+    if obj is None or isinstance(obj, str):
+        return obj
+    if hasattr(obj, "tolist"):
+        return jsonable(obj.tolist())
+    raise TypeError(f"cannot convert {type(obj).__name__} to JSON")
+
+
+def dumps(doc, indent: int | None = None) -> str:
+    """JSON text of ``doc`` (made :func:`jsonable`; strict: no NaN/Infinity)."""
+    return json.dumps(jsonable(doc), indent=indent, allow_nan=False)
+
+
+def _num(v: str | float | None) -> float:
+    if v is None:
+        return math.nan
+    if v == "inf":
+        return math.inf
+    if v == "-inf":
+        return -math.inf
+    return float(v)
+
+
+# --------------------------------------------------------------------------
+# Pieces
+# --------------------------------------------------------------------------
+def _pts(a) -> list:
+    return [None if np.isnan(p).any() else [float(p[0]), float(p[1])] for p in np.asarray(a)]
+
+
+def ropes_record(r) -> dict:
+    """The ``ropes`` object of a result: everything in a :class:`~convexrope.Ropes`."""
+    d = {
+        "n": int(r.n),
+        "input_ccw": bool(r.input_ccw),
+        "start": int(r.start),
+        "hull": r.hull.tolist(),
+        "hull_boundary": r.hull_boundary.tolist(),
+        "visible": r.visible.tolist(),
+        "hidden": r.hidden.tolist(),
+        "ccw_source": r.ccw_source.tolist(),
+        "cw_source": r.cw_source.tolist(),
+        "raw_ccw_source": r.raw_ccw_source.tolist(),
+        "raw_cw_source": r.raw_cw_source.tolist(),
+        "arc_start": _pts(r.arc_start),
+        "arc_end": _pts(r.arc_end),
+        "arc_angles": _pts(r.arc_angles),
+    }
+    for name, sh in (("ccw_shadow", r.ccw_shadow), ("cw_shadow", r.cw_shadow)):
+        d[name] = {
+            "edge": sh.edge.tolist(),
+            "vertex": sh.vertex.tolist(),
+            "point": _pts(sh.point),
+            "clearance": jsonable(np.asarray(sh.clearance, dtype=float)),
+        }
+    d["stats"] = jsonable(r.stats)
+    d["holes_ignored"] = int(r.holes_ignored)
+    return d
+
+
+def polygon_record(vertices, holes: int = 0) -> dict:
+    v = np.asarray(vertices, dtype=float).reshape(-1, 2)
+    return {"vertices": v.tolist(), "n": int(len(v)), "holes_ignored": int(holes)}
+
+
+def error_record(exc: BaseException) -> dict:
+    return {
+        "type": type(exc).__name__,
+        "message": str(exc),
+        "line": getattr(exc, "line", None),
+        "column": getattr(exc, "column", None),
+        "offset": getattr(exc, "offset", None),
+    }
+
+
+def result_base(rec=None, *, index: int = 0, name: str | None = None, source: str = "<input>",
+                fmt: str | None = None, vertices=None, holes: int = 0,
+                properties: dict | None = None, error: BaseException | None = None) -> dict:
+    """The fields every result has.  ``rec`` may be a
+    :class:`~convexrope.io.PolygonRecord` giving them."""
+    if rec is not None:
+        index, name, source = rec.index, rec.name, rec.source
+        holes, properties = rec.holes, rec.properties
+        if vertices is None and rec.error is None:
+            vertices = rec.vertices
+        error = error or rec.error
+    return {
+        "index": int(index),
+        "name": name if name is not None else source,
+        "source": source,
+        "format": fmt,
+        "properties": jsonable(properties or {}),
+        "polygon": None if vertices is None else polygon_record(vertices, holes),
+        "error": None if error is None else error_record(error),
+    }
+
+
+def document(kind: str, results: list | None = None, **extra) -> dict:
+    """A document of ``kind``: ``schema_version``, ``kind``,
+    ``convexrope_version``, then ``results`` (for :data:`RESULT_KINDS` only)
+    and ``extra`` in the given order."""
+    if kind not in KINDS:
+        raise ValueError(f"unknown document kind {kind!r}")
+    doc = {"schema_version": SCHEMA_VERSION, "kind": kind,
+           "convexrope_version": __version__}
+    if kind in RESULT_KINDS:
+        doc["results"] = [] if results is None else results
+    elif results:
+        raise ValueError(f"a {kind!r} document has no results")
+    doc.update(extra)
+    return doc
+
+
+def polygons_document(records) -> dict:
+    return document("polygons", [result_base(r) for r in records])
+
+
+def gripper_record(g) -> dict:
+    return jsonable({
+        "min_opening": g.min_opening,
+        "max_opening": g.max_opening,
+        "finger_length": g.finger_length,
+        "mu": g.mu,
+    })
+
+
+def gripper_from_json(d: dict):
+    from .grasps import Gripper
+
+    return Gripper(**{k: _num(d[k]) for k in ("min_opening", "max_opening", "finger_length",
+                                              "mu") if k in d})
+
+
+def grasp_records(gs) -> list:
+    return jsonable(gs.to_dicts())
+
+
+# --------------------------------------------------------------------------
+# Whole documents from Python results
+# --------------------------------------------------------------------------
+def ropes_document(r, name: str = "polygon") -> dict:
+    """A ``ropes`` document of one :class:`~convexrope.Ropes`."""
+    res = result_base(name=name, vertices=r.vertices, holes=r.holes_ignored)
+    res["ropes"] = ropes_record(r)
+    return document("ropes", [res])
+
+
+def ropes_to_json(r, indent: int | None = None, name: str = "polygon") -> str:
+    """``Ropes.to_json()``: the JSON text of :func:`ropes_document`."""
+    return dumps(ropes_document(r, name), indent)
+
+
+def grasps_document(gs, name: str = "polygon", options: dict | None = None) -> dict:
+    """A ``grasps`` document of one :class:`~convexrope.grasps.Grasps`."""
+    r = gs.ropes
+    res = result_base(name=name, vertices=r.vertices, holes=r.holes_ignored)
+    res["grasps"] = grasp_records(gs)
+    return document("grasps", [res], gripper=gripper_record(gs.gripper),
+                    options=jsonable(options or {}))
+
+
+def grasps_to_json(gs, indent: int | None = None, name: str = "polygon",
+                   options: dict | None = None) -> str:
+    """``Grasps.to_json()``: the JSON text of :func:`grasps_document`."""
+    return dumps(grasps_document(gs, name, options), indent)
+
+
+# --------------------------------------------------------------------------
+# Back from JSON
+# --------------------------------------------------------------------------
+def loads(text: str | bytes) -> dict:
+    """Parse a convexrope document and check its schema version."""
+    doc = json.loads(text)
+    if not isinstance(doc, dict) or "schema_version" not in doc:
+        raise ValueError("not a convexrope JSON document (no schema_version)")
+    major = str(doc["schema_version"]).split(".")[0]
+    if major != SCHEMA_VERSION.split(".")[0]:
+        raise ValueError(f"schema version {doc['schema_version']} is not supported (this is "
+                         f"convexrope {__version__}, schema {SCHEMA_VERSION})")
+    return doc
+
+
+def from_json(text_or_doc) -> list:
+    """The results of a document read back.
+
+    For ``ropes``/``demo`` documents a list of :class:`~convexrope.Ropes`
+    (re-analysed from the stored vertices), for ``grasps`` documents a list
+    of :class:`~convexrope.grasps.Grasps` (recomputed with the stored gripper
+    and options), for ``polygons`` documents a list of (n, 2) arrays.  Failed
+    results give ``None`` in their place.
+    """
+    from .ropes import ropes
+
+    doc = loads(text_or_doc) if isinstance(text_or_doc, (str, bytes)) else text_or_doc
+    kind = doc.get("kind")
+    out: list = []
+    for res in doc.get("results", []):
+        poly = res.get("polygon")
+        if poly is None or res.get("error") is not None:
+            out.append(None)
+            continue
+        v = np.asarray(poly["vertices"], dtype=np.float64).reshape(-1, 2)
+        if kind in ("ropes", "demo"):
+            out.append(ropes(v))
+        elif kind == "grasps":
+            from .grasps import grasps
+
+            opts = doc.get("options") or {}
+            kw = {}
+            if "angle_tol" in opts:
+                kw["angle_tol"] = _num(opts["angle_tol"])
+            if "kinds" in opts:
+                kw["kinds"] = tuple(opts["kinds"])
+            if opts.get("top") is not None:
+                kw["top"] = int(opts["top"])
+            out.append(grasps(v, gripper_from_json(doc.get("gripper", {})), **kw))
+        else:
+            out.append(v)
+    return out
+
+
+@lru_cache(maxsize=1)
+def schema() -> dict:
+    """The JSON Schema (draft 2020-12) every document follows."""
+    from importlib.resources import files
+
+    return json.loads(files("convexrope").joinpath("schema", SCHEMA_FILE).read_text("utf-8"))
+
+
+def validate(doc) -> None:
+    """Check ``doc`` against :func:`schema` (needs the ``jsonschema`` package);
+    raises ``jsonschema.ValidationError``."""
+    import jsonschema
+
+    jsonschema.validate(doc, schema(), cls=jsonschema.Draft202012Validator)

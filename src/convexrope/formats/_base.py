@@ -1,0 +1,171 @@
+"""Types shared by every polygon reader and writer.
+
+Nothing here imports an optional dependency.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .._validate import InvalidPolygonError
+
+#: Default flattening tolerance for curves (SVG curves and arcs, DXF bulges):
+#: the largest distance, in the file's own drawing units, between a curve and
+#: the chain of segments that replaces it.
+DEFAULT_TOLERANCE = 0.01
+
+
+class ParseError(InvalidPolygonError):
+    """A file could not be read as polygons.
+
+    The message names the file and, where it applies, the line and column
+    (or, for binary formats, the byte offset) and what was expected there.
+    The same facts are kept as attributes: ``source``, ``line``, ``column``
+    (1-based; ``None`` where they do not apply) and ``offset`` (a byte offset
+    in binary files).
+    """
+
+    def __init__(
+        self,
+        message: str,
+        *,
+        source: str | None = None,
+        line: int | None = None,
+        column: int | None = None,
+        offset: int | None = None,
+    ):
+        self.source = source
+        self.line = line
+        self.column = column
+        self.offset = offset
+        self.detail = message
+        where = []
+        if source is not None:
+            where.append(str(source))
+        if line is not None:
+            where.append(f"line {line}")
+        if column is not None:
+            where.append(f"column {column}")
+        if offset is not None:
+            where.append(f"byte {offset}")
+        super().__init__(f"{', '.join(where)}: {message}" if where else message)
+
+
+ParseError.__module__ = "convexrope.io"
+
+
+class UnknownFormatError(ValueError):
+    """A format name or file extension that no reader or writer knows.
+
+    The message lists the known formats.
+    """
+
+
+UnknownFormatError.__module__ = "convexrope.io"
+
+
+class MissingDependencyError(ImportError):
+    """A format needs an optional dependency that is not installed; the message
+    says which extra to install (e.g. ``pip install 'convexrope[svg]'``)."""
+
+
+MissingDependencyError.__module__ = "convexrope.io"
+
+
+@dataclass
+class PolygonRecord:
+    """One polygon read from a file.
+
+    Attributes
+    ----------
+    vertices : (n, 2) float64 array
+        The outer ring as stored (a repeated closing point is kept if the
+        file has one; :func:`convexrope.ropes` drops it).  Empty when
+        ``error`` is set.
+    name : str
+        A human-readable name: the file and where in it the polygon was
+        (``"parts.geojson: feature 2 (id 'b')"``).
+    source : str
+        The file name (``"<stdin>"`` for standard input).
+    index : int
+        Position of the polygon in the file, from 0, counting failed ones.
+    holes : int
+        Interior rings that were read and ignored (they cannot change what
+        is visible or reachable from outside).
+    properties : dict
+        JSON-ready facts the file gave about the polygon (GeoJSON
+        properties, an SVG element's id, a DXF layer and handle, ...).
+    error : ParseError or None
+        Set when this polygon could not be read; the other polygons of the
+        file are still returned.
+    """
+
+    vertices: np.ndarray
+    name: str
+    source: str = "<input>"
+    index: int = 0
+    holes: int = 0
+    properties: dict = field(default_factory=dict)
+    error: ParseError | None = None
+
+    @property
+    def ok(self) -> bool:
+        """Whether the polygon was read (``error`` is ``None``)."""
+        return self.error is None
+
+
+def as_vertices(rows) -> np.ndarray:
+    """``rows`` (a sequence of (x, y)) as a C-contiguous (n, 2) float64 array."""
+    a = np.asarray(rows, dtype=np.float64)
+    if a.size == 0:
+        return np.zeros((0, 2), dtype=np.float64)
+    return np.ascontiguousarray(a.reshape(-1, 2))
+
+
+def drop_repeats(rows: list) -> list:
+    """Remove consecutive repeated points and a closing point equal to the first
+    (used by readers that generate points themselves, e.g. by flattening)."""
+    out: list = []
+    for p in rows:
+        if not out or (p[0] != out[-1][0] or p[1] != out[-1][1]):
+            out.append(p)
+    while len(out) > 1 and out[-1][0] == out[0][0] and out[-1][1] == out[0][1]:
+        out.pop()
+    return out
+
+
+def decode_text(data: bytes, source: str, expected: str) -> str:
+    """``data`` as UTF-8 text (a BOM is skipped); the error names the line,
+    column and byte of the first byte that is not UTF-8."""
+    if isinstance(data, str):
+        return data
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        start = exc.start
+        line = data.count(b"\n", 0, start) + 1
+        col = start - (data.rfind(b"\n", 0, start) + 1) + 1
+        raise ParseError(
+            f"not UTF-8 text (byte 0x{data[start]:02x}); expected {expected}",
+            source=source,
+            line=line,
+            column=col,
+        ) from None
+
+
+def line_col(text: str, pos: int) -> tuple[int, int]:
+    """1-based (line, column) of character offset ``pos`` in ``text``."""
+    line = text.count("\n", 0, pos) + 1
+    col = pos - (text.rfind("\n", 0, pos) + 1) + 1
+    return line, col
+
+
+def fmt_num(v: float) -> str:
+    """A float as the shortest text that reads back to the same float
+    (integers without a decimal point)."""
+    v = float(v)
+    if v.is_integer() and abs(v) < 1e16:
+        return str(int(v))
+    return repr(v)

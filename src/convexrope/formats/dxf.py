@@ -1,0 +1,106 @@
+"""DXF: closed LWPOLYLINE and 2D POLYLINE entities of the model space (extra
+``[dxf]``, via ezdxf).
+
+Bulges (arc segments) are flattened to ``tolerance`` drawing units; the
+entities' object coordinate systems are mapped to world x, y.  Open
+polylines, 3D polylines, meshes and other entities are not polygons: they
+are skipped (open polylines are listed in the notes).
+"""
+
+from __future__ import annotations
+
+import io as _io
+import math
+import re
+
+from ._base import (
+    MissingDependencyError,
+    ParseError,
+    PolygonRecord,
+    as_vertices,
+    drop_repeats,
+)
+
+
+def _ezdxf():
+    try:
+        import ezdxf  # noqa: F401
+        from ezdxf import recover  # noqa: F401
+    except ImportError:  # pragma: no cover - depends on the environment
+        raise MissingDependencyError(
+            "reading and writing DXF needs ezdxf: pip install 'convexrope[dxf]'") from None
+    import ezdxf
+
+    return ezdxf
+
+
+def read_dxf_bytes(data: bytes, source: str, tolerance: float = 0.01, **_):
+    ezdxf = _ezdxf()
+    from ezdxf import path as ezpath
+    from ezdxf import recover
+
+    if tolerance <= 0 or not math.isfinite(tolerance):
+        raise ValueError(f"tolerance must be a positive number, got {tolerance}")
+    if not data.strip():
+        raise ParseError("the file is empty (expected a DXF drawing)", source=source)
+    try:
+        doc, auditor = recover.read(_io.BytesIO(data))
+    except ezdxf.DXFStructureError as exc:
+        m = re.search(r"line:?\s*(\d+)", str(exc))
+        raise ParseError(f"invalid DXF: {exc} (expected a DXF drawing with closed "
+                         "LWPOLYLINE or POLYLINE entities)", source=source,
+                         line=int(m.group(1)) if m else None) from None
+    except (UnicodeDecodeError, ValueError, IndexError) as exc:
+        raise ParseError(f"invalid DXF: {exc} (expected a DXF drawing)", source=source) \
+            from None
+    records: list[PolygonRecord] = []
+    notes: list[str] = []
+    msp = doc.modelspace()
+    for e in msp.query("LWPOLYLINE POLYLINE"):
+        kind = e.dxftype()
+        handle = e.dxf.handle
+        layer = e.dxf.get("layer", "0")
+        name = f"{source}: {kind} #{handle} (layer {layer!r})"
+        props = {"entity": kind, "handle": handle, "layer": layer}
+        if kind == "POLYLINE" and not e.is_2d_polyline:
+            notes.append(f"{name}: a 3D polyline, mesh or polyface is not a polygon; skipped")
+            continue
+        closed = e.closed if kind == "LWPOLYLINE" else e.is_closed
+        if not closed:
+            notes.append(f"{name}: open polyline (not closed); skipped")
+            continue
+        try:
+            p = ezpath.make_path(e)
+            pts = [(float(v.x), float(v.y)) for v in p.flattening(distance=tolerance)]
+        except Exception as exc:  # noqa: BLE001 - ezdxf raises many kinds
+            records.append(PolygonRecord(
+                as_vertices([]), name=name, source=source, index=len(records),
+                properties=props,
+                error=ParseError(f"{kind} #{handle}: cannot read its vertices: {exc}",
+                                 source=source)))
+            continue
+        pts = drop_repeats(pts)
+        records.append(PolygonRecord(as_vertices(pts), name=name, source=source,
+                                     index=len(records), properties=props))
+    if not records:
+        raise ParseError("no closed LWPOLYLINE or POLYLINE in the model space (expected "
+                         "at least one closed polyline)", source=source)
+    return records, notes
+
+
+def write_dxf(records) -> bytes:
+    ezdxf = _ezdxf()
+    doc = ezdxf.new("R2010")
+    msp = doc.modelspace()
+    for r in records:
+        msp.add_lwpolyline([(float(x), float(y)) for x, y in r.vertices], close=True)
+    buf = _io.StringIO()
+    doc.write(buf)
+    return buf.getvalue().encode("utf-8")
+
+
+def looks_like_dxf(data: bytes) -> bool:
+    if data.startswith(b"AutoCAD Binary DXF"):
+        return True
+    head = data[:256].split()
+    return len(head) >= 2 and head[0] == b"0" and head[1] in (b"SECTION", b"section")

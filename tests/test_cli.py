@@ -1,0 +1,484 @@
+"""The command line through click's test runner: output, JSON schema, exit codes."""
+
+import contextlib
+import csv
+import importlib.util
+import io
+import json
+import re
+import shlex
+import shutil
+import sys
+from pathlib import Path
+
+import click
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+import convexrope
+from convexrope import _json
+from convexrope import io as cio
+from convexrope._demo_parts import YOKE
+from convexrope.cli import PROGRESS_MIN_VERTICES, Table, main
+from convexrope.examples import BRACKET
+
+ROOT = Path(__file__).resolve().parent.parent
+DATA = Path(__file__).parent / "data"
+NOTCH = [[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [2.0, 1.0], [0.0, 4.0]]
+HAS_GRASPS = importlib.util.find_spec("convexrope.grasps") is not None
+HAS_PLOT = importlib.util.find_spec("matplotlib") is not None
+HAS_SCHEMA = importlib.util.find_spec("jsonschema") is not None
+needs_grasps = pytest.mark.skipif(not HAS_GRASPS, reason="convexrope.grasps not present")
+needs_plot = pytest.mark.skipif(not HAS_PLOT, reason="needs matplotlib ([plot] extra)")
+
+
+def run(*args, input=None, code=0):
+    res = CliRunner().invoke(main, [str(a) for a in args], input=input)
+    assert res.exit_code == code, (res.exit_code, res.output, res.stderr, res.exception)
+    return res
+
+
+def doc_of(res):
+    doc = json.loads(res.stdout)
+    if HAS_SCHEMA:
+        _json.validate(doc)
+    return doc
+
+
+# --------------------------------------------------------------------------
+# ropes
+# --------------------------------------------------------------------------
+def test_ropes_without_file_prints_the_example_table():
+    res = run("ropes")
+    r = convexrope.ropes(BRACKET)
+    out = res.stdout
+    assert out.startswith(f"polygon: {r.n} vertices, input CCW, start vertex 0\n")
+    assert f"hull corners ({len(r.hull)}): {' '.join(map(str, r.hull.tolist()))}" in out
+    rows = [ln.split() for ln in out.splitlines() if re.match(r"\s*\d+\s", ln)]
+    assert len(rows) == r.n
+    for j, row in enumerate(rows):
+        assert int(row[0]) == j
+        assert int(row[4]) == r.ccw_source[j] and int(row[5]) == r.cw_source[j]
+
+
+def test_ropes_json_matches_the_library_and_the_schema():
+    doc = doc_of(run("ropes", DATA / "notch.xy", "--json"))
+    assert doc["kind"] == "ropes" and doc["schema_version"] == _json.SCHEMA_VERSION
+    (res,) = doc["results"]
+    r = convexrope.ropes(NOTCH)
+    assert res["ropes"] == json.loads(_json.dumps(_json.ropes_record(r)))
+    assert res["polygon"]["vertices"] == NOTCH and res["format"] == "xy"
+    assert res["error"] is None
+
+
+def test_ropes_example_option_and_vertex_details():
+    res = run("ropes", "--example", "yoke", "--vertex", "7")
+    r = convexrope.ropes(YOKE)
+    out = res.stdout
+    assert "vertex 7 at (42, 18):" in out
+    assert f"CCW rope:      {' '.join(map(str, r.rope(7, 'ccw')))}" in out
+    assert f"cardioid hull: {' '.join(map(str, r.cardioid_hull(7)))}" in out
+    assert f"clearance {r.ccw_shadow.clearance[7]:.4f}" in out
+    run("ropes", "--example", "yoke", "--vertex", "99", code=2)
+    hidden = run("ropes", "--example", "yoke", "--vertex", "8").stdout
+    assert "hidden: no direction reaches it" in hidden
+
+
+FILES = ["notch.xy", "parts.csv", "noheader.csv", "pairs.json", "parts.wkt", "parts.hexwkb",
+         pytest.param("parts.svg", marks=pytest.mark.skipif(
+             importlib.util.find_spec("defusedxml") is None, reason="no defusedxml")),
+         pytest.param("parts.dxf", marks=pytest.mark.skipif(
+             importlib.util.find_spec("ezdxf") is None, reason="no ezdxf"))]
+
+
+@pytest.mark.parametrize("name", FILES)
+def test_ropes_json_for_every_format(name):
+    read = cio.read(DATA / name)
+    doc = doc_of(run("ropes", DATA / name, "--json", code=1 if read.errors else 0))
+    assert len(doc["results"]) == len(read)
+    doc["results"] = [d for d in doc["results"] if d["error"] is None]
+    recs = [r for r in read if r.error is None]
+    assert len(doc["results"]) == len(recs)
+    for res, rec in zip(doc["results"], recs, strict=True):
+        r = convexrope.ropes(rec.vertices)
+        assert res["ropes"]["ccw_source"] == r.ccw_source.tolist()
+        assert res["name"] == rec.name
+
+
+def test_one_bad_polygon_does_not_lose_the_others():
+    res = run("ropes", DATA / "parts.geojson", "--json", code=1)
+    doc = doc_of(res)
+    results = doc["results"]
+    assert [bool(r["error"]) for r in results] == [False, False, False, True, True]
+    assert results[3]["error"]["type"] == "InvalidPolygonError"
+    assert "not simple" in results[3]["error"]["message"]
+    assert results[4]["error"]["type"] == "ParseError" and results[4]["error"]["line"] == 13
+    assert results[3]["ropes"] is None and results[0]["ropes"]["n"] == 5
+    assert "feature 2" in res.stderr and "edge 1 (vertices 1-2)" in res.stderr
+    assert "note:" in res.stderr and "hole ignored" in res.stderr
+    assert "Traceback" not in res.stderr
+    # the table shows the good ones too, and the exit code is still 1
+    table = run("ropes", DATA / "parts.geojson", code=1).stdout
+    assert table.count("== ") == 3
+
+
+@pytest.mark.parametrize("name, where", [
+    ("bad_number.xy", "line 3, column 3"),
+    ("bad_syntax.json", "line 5, column 1"),
+    ("bad.wkt", "line 2, column 16"),
+    ("truncated.wkb", "byte 13"),
+])
+def test_broken_file_exit_1_with_location_and_no_traceback(name, where):
+    res = run("ropes", DATA / name, code=1)
+    assert res.stdout == ""
+    assert res.stderr.startswith(f"error: {DATA / name}, {where}: ")
+    assert "Traceback" not in res.stderr
+    doc = doc_of(run("ropes", DATA / name, "--json", code=1))
+    (r,) = doc["results"]
+    assert r["polygon"] is None and r["ropes"] is None and r["error"]["type"] == "ParseError"
+
+
+def test_invalid_polygon_names_the_edges():
+    res = run("ropes", DATA / "selfcross.xy", code=1)
+    assert "edge 1 (vertices 1-2) and edge 3 (vertices 3-0) meet" in res.stderr
+
+
+def test_debug_shows_the_traceback():
+    res = run("--debug", "ropes", DATA / "unknown.bin", code=1)
+    assert "Traceback" in res.stderr and "cannot tell the format" in res.stderr
+    assert "xy, csv, json, geojson, wkt, wkb, svg, dxf" in res.stderr
+    res = run("ropes", DATA / "unknown.bin", "--debug", code=1)
+    assert "Traceback" in res.stderr
+
+
+def test_usage_errors_exit_2():
+    res = run("ropes", DATA / "notch.xy", "--format", "shapefile", code=2)
+    assert "'shapefile' is not one of 'xy', 'csv'" in res.stderr
+    run("ropes", DATA / "notch.xy", "--json", "--csv", code=2)
+    run("ropes", DATA / "notch.xy", "--scale", "furlong:mm", code=2)
+    run("nosuchcommand", code=2)
+    run("ropes", DATA / "notch.xy", "--example", "yoke", code=2)
+
+
+def test_missing_extra_exits_2(monkeypatch):
+    real = importlib.util.find_spec
+    monkeypatch.setattr(importlib.util, "find_spec",
+                        lambda n, *a: None if n == "defusedxml" else real(n, *a))
+    res = run("ropes", DATA / "parts.svg", code=2)
+    assert "pip install 'convexrope[svg]'" in res.stderr
+
+
+def test_stdin_format_and_scale():
+    text = (DATA / "notch.xy").read_text()
+    doc = doc_of(run("ropes", "-", "--json", "--scale", "in:mm", input=text))
+    (res,) = doc["results"]
+    assert res["source"] == "<stdin>"
+    assert res["polygon"]["vertices"] == (np.array(NOTCH) * 25.4).tolist()
+    wkt = (DATA / "parts.wkt").read_text()
+    assert len(doc_of(run("ropes", "-", "--json", input=wkt, code=1))["results"]) == 5
+    forced = run("ropes", "-", "--format", "csv", "--json", input="0,0\n4,0\n0,4\n")
+    assert doc_of(forced)["results"][0]["format"] == "csv"
+
+
+def test_ropes_csv_reads_back_as_polygons():
+    out = run("ropes", DATA / "parts.csv", "--csv").stdout
+    rows = list(csv.DictReader(io.StringIO(out)))
+    r = convexrope.ropes(NOTCH)
+    first = [row for row in rows if row["polygon"] == "0"]
+    assert [int(row["ccw_source"]) for row in first] == r.ccw_source.tolist()
+    assert first[3]["ccw_clearance"] == "0" and first[0]["ccw_clearance"] == "inf"
+    back = cio.parse(out, "csv")
+    np.testing.assert_array_equal(back[0].vertices, NOTCH)
+    assert len(back) == 2
+
+
+def test_json_output_reads_back_as_input():
+    out = run("ropes", DATA / "parts.csv", "--json").stdout
+    back = run("ropes", "-", "--json", input=out).stdout
+    a, b = json.loads(out)["results"], json.loads(back)["results"]
+    assert [x["ropes"] for x in a] == [x["ropes"] for x in b]
+
+
+class _TTY(io.StringIO):
+    def isatty(self):
+        return True
+
+
+def test_progress_on_a_terminal_and_quiet(monkeypatch):
+    from convexrope import cli
+
+    two = ["a", "b"]
+    monkeypatch.setattr(sys, "stderr", _TTY())
+    with click.Context(cli.main):  # a real progress bar on a terminal
+        assert list(cli._progress(two, "analysing", 10)) == two
+    assert "analysing" in sys.stderr.getvalue()
+
+    shown = []
+
+    def fake(items, **kw):
+        shown.append(kw["label"])
+        return contextlib.nullcontext(items)
+
+    monkeypatch.setattr(cli.click, "progressbar", fake)
+    with click.Context(cli.main):
+        list(cli._progress(two, "analysing", 10))  # several polygons
+        assert shown == ["analysing"]
+        list(cli._progress(["a"], "analysing", 10))  # short work: none
+        assert len(shown) == 1
+        list(cli._progress(["a"], "analysing", PROGRESS_MIN_VERTICES))  # one big polygon
+        assert len(shown) == 2
+        cli._state().quiet = True
+        list(cli._progress(two, "analysing", 10))
+        assert len(shown) == 2
+    monkeypatch.setattr(sys, "stderr", io.StringIO())  # not a terminal: none
+    with click.Context(cli.main):
+        list(cli._progress(two, "analysing", 10**9))
+    assert len(shown) == 2
+
+
+def test_quiet_silences_notes():
+    assert "note:" in run("ropes", DATA / "parts.wkt", code=1).stderr
+    res = run("ropes", DATA / "parts.wkt", "--quiet", code=1)
+    assert "note:" not in res.stderr and "error:" in res.stderr
+    res = run("-q", "ropes", DATA / "parts.wkt", code=1)
+    assert "note:" not in res.stderr
+
+
+def test_rich_table_rendering():
+    pytest.importorskip("rich")
+    from rich.console import Console
+
+    t = Table(["v", "x"], title="T")
+    t.add(0, "1.5")
+    buf = io.StringIO()
+    t.rich(Console(file=buf, width=40, force_terminal=False))
+    out = buf.getvalue()
+    assert "T" in out and "1.5" in out and "v" in out
+    assert t.text().splitlines() == ["T", "v   x", "-----", "0 1.5"]
+
+
+# --------------------------------------------------------------------------
+# formats and convert
+# --------------------------------------------------------------------------
+def test_formats_table_and_json():
+    out = run("formats").stdout
+    for name in ("xy", "csv", "json", "geojson", "wkt", "wkb", "svg", "dxf"):
+        assert re.search(rf"^{name}\s", out, re.M), name
+    doc = doc_of(run("formats", "--json"))
+    assert [f["name"] for f in doc["formats"]] == list(cio.FORMATS)
+    assert doc["units"]["in"] == 25.4
+
+
+@pytest.mark.parametrize("fmt", ["xy", "csv", "json", "geojson", "wkt", "wkb", "svg", "dxf"])
+def test_convert_round_trip(fmt, tmp_path):
+    f = cio.FORMATS[fmt]
+    if not f.available:
+        pytest.skip(f"needs {f.module}")
+    src = DATA / ("notch.xy" if not f.multi else "parts.csv")
+    out = tmp_path / f"out{f.extensions[0]}"
+    res = run("convert", src, "-o", out)
+    assert "wrote" in res.stderr
+    a = cio.read(src)
+    b = cio.read(out)
+    assert b.format == fmt and len(a) == len(b)
+    for ra, rb in zip(a, b, strict=True):
+        np.testing.assert_array_equal(ra.vertices, rb.vertices)
+
+
+def test_convert_to_stdout_and_skips_bad_polygons():
+    res = run("convert", DATA / "parts.geojson", "-o", "-", "--to", "wkt", code=1)
+    lines = res.stdout.strip().splitlines()
+    assert len(lines) == 3 and all(ln.startswith("POLYGON ((") for ln in lines)
+    assert "not simple" in res.stderr and "'Point' is not a polygon" in res.stderr
+    run("convert", DATA / "notch.xy", "-o", "-", code=2)  # stdout needs --to
+    doc = doc_of(run("convert", DATA / "notch.xy", "-o", "-", "--to", "json"))
+    assert doc["kind"] == "polygons" and doc["results"][0]["polygon"]["vertices"] == NOTCH
+
+
+# --------------------------------------------------------------------------
+# plot
+# --------------------------------------------------------------------------
+@needs_plot
+def test_plot_png_size_and_svg_content(tmp_path):
+    from PIL import Image
+
+    out = tmp_path / "fig.png"
+    res = run("plot", DATA / "notch.xy", "-o", out, "--kind", "polygon", "--kind", "trees",
+              "--size", "15x4", "--dpi", "40")
+    assert res.stdout.strip() == str(out)
+    assert Image.open(out).size == (600, 160)
+    svg = tmp_path / "v.svg"
+    run("plot", "--example", "yoke", "-o", svg, "-k", "vertex", "--vertex", "7")
+    text = svg.read_text()
+    for g in ("rope-ccw", "rope-cw", "cardioid", "free-arc", "obstructing", "shadow-ray"):
+        assert f'id="{g}' in text
+    assert 'id="vertex-label' in text
+    run("plot", "--example", "yoke", "-o", svg, "--no-labels")
+    assert 'id="vertex-label' not in svg.read_text()
+
+
+@needs_plot
+def test_plot_several_polygons_and_errors(tmp_path):
+    out = tmp_path / "p.png"
+    res = run("plot", DATA / "parts.geojson", "-o", out, "--dpi", "20", code=1)
+    names = res.stdout.split()
+    assert names == [str(tmp_path / f"p-{k}.png") for k in (0, 1, 2)]
+    assert all(Path(n).stat().st_size > 0 for n in names)
+    assert "not simple" in res.stderr
+    res = run("plot", DATA / "parts.geojson", "-o", out, "--polygon", "1", "--dpi", "20")
+    assert res.stdout.split() == [str(out)]
+    run("plot", DATA / "notch.xy", "-o", tmp_path / "x.gif", code=2)
+    run("plot", DATA / "notch.xy", "-o", out, "--size", "big", code=2)
+    run("plot", DATA / "notch.xy", "-o", out, "--kind", "pie", code=2)
+    pdf = run("plot", DATA / "notch.xy", "-o", "-", "--image-format", "pdf").stdout_bytes
+    assert pdf[:5] == b"%PDF-"
+
+
+@needs_plot
+@needs_grasps
+def test_plot_grasps(tmp_path):
+    svg = tmp_path / "g.svg"
+    run("plot", "--example", "yoke", "-o", svg, "--kind", "grasps", "--top", "2")
+    text = svg.read_text()
+    assert text.count('id="palm') == 2 and text.count('id="jaw') == 4
+
+
+# --------------------------------------------------------------------------
+# grasps and demo
+# --------------------------------------------------------------------------
+@needs_grasps
+def test_grasps_json_table_csv():
+    from convexrope.grasps import Gripper, grasps
+
+    doc = doc_of(run("grasps", "--example", "yoke", "--json", "--top", "4"))
+    (res,) = doc["results"]
+    gs = grasps(convexrope.ropes(YOKE), Gripper(), top=4)
+    assert res["grasps"] == json.loads(_json.dumps(gs.to_dicts()))
+    assert doc["gripper"]["max_opening"] == "inf" and doc["options"]["top"] == 4
+    table = run("grasps", "--example", "yoke", "--top", "4").stdout
+    assert table.startswith(f"== example 'yoke': {len(gs)} grasp")
+    assert len([ln for ln in table.splitlines() if re.match(r"\s*\d+ (squeeze|expansion)",
+                                                            ln)]) == len(gs)
+    rows = list(csv.DictReader(io.StringIO(run("grasps", "--example", "yoke", "--csv",
+                                               "--top", "4").stdout)))
+    assert [r["kind"] for r in rows] == [g["kind"] for g in gs.to_dicts()]
+
+
+@needs_grasps
+def test_grasps_gripper_options():
+    from convexrope.grasps import Gripper, grasps
+
+    small = doc_of(run("grasps", "--example", "yoke", "--json", "--max-opening", "20",
+                       "--kind", "expansion"))
+    gs = grasps(convexrope.ropes(YOKE), Gripper(max_opening=20.0), kinds=("expansion",))
+    got = small["results"][0]["grasps"]
+    assert got == json.loads(_json.dumps(gs.to_dicts()))
+    assert all(g["kind"] == "expansion" and g["width"] <= 20 for g in got)
+    run("grasps", "--example", "yoke", "--mu", "-1", code=2)
+    run("grasps", "--example", "yoke", "--kind", "pinch", code=2)
+
+
+@needs_grasps
+def test_grasps_several_polygons_and_errors():
+    doc = doc_of(run("grasps", DATA / "parts.geojson", "--json", code=1))
+    assert [r["grasps"] is None for r in doc["results"]] == [False, False, False, True, True]
+
+
+@needs_grasps
+def test_demo(tmp_path):
+    out = tmp_path / "demo.png"
+    res = run("demo", "-o", out)
+    assert "== yoke" in res.stdout and "== hook" in res.stdout
+    assert f"figure written to {out}" in res.stdout
+    assert "on two virtual surfaces" in res.stdout
+    if HAS_PLOT:
+        assert out.stat().st_size > 10_000
+    doc = doc_of(run("demo", "--json", "--no-figure"))
+    assert [r["name"] for r in doc["results"]] == ["example 'yoke'", "example 'hook'"]
+    yoke = doc["results"][0]
+    assert any(all(c["surface"] == "virtual" for c in g["contacts"]) for g in yoke["grasps"])
+    assert yoke["ropes"]["hidden"]  # the pocket hides vertices
+
+
+def test_python_m_convexrope():
+    import subprocess
+
+    out = subprocess.run([sys.executable, "-m", "convexrope", "--version"], capture_output=True,
+                         text=True, env={**__import__("os").environ,
+                                         "PYTHONPATH": str(ROOT / "src")}, check=True)
+    assert out.stdout.strip() == f"convexrope, version {convexrope.__version__}"
+
+
+# --------------------------------------------------------------------------
+# The README's commands themselves
+# --------------------------------------------------------------------------
+def readme_commands():
+    text = (ROOT / "README.md").read_text()
+    cmds = []
+    for block in re.findall(r"```(?:bash|sh|console|shell)\n(.*?)```", text, re.S):
+        for line in block.splitlines():
+            line = line.split(" #", 1)[0].strip().lstrip("$ ").strip()
+            for part in line.split("&&"):
+                part = part.strip()
+                if part.startswith(("convexrope ", "python -m convexrope ")) or \
+                        (" | convexrope" in part and not part.startswith("pip")):
+                    cmds.append(part)
+    return cmds
+
+
+@pytest.mark.parametrize("cmd", readme_commands() or ["convexrope demo"])
+def test_readme_command(cmd, tmp_path, monkeypatch):
+    """Each `convexrope ...` line of the README runs and exits 0 (piped
+    commands feed each other; files are looked up from the repository)."""
+    for d in ("examples", "tests/data"):  # copies: a command may write next to them
+        if (ROOT / d).exists():
+            shutil.copytree(ROOT / d, tmp_path / d)
+    monkeypatch.chdir(tmp_path)
+    stdin = None
+    for stage in cmd.split("|"):
+        argv = shlex.split(stage)
+        if argv[:3] == ["python", "-m", "convexrope"]:
+            argv = argv[3:]
+        elif argv[0] == "convexrope":
+            argv = argv[1:]
+        elif argv[0] == "cat" and len(argv) == 2:
+            stdin = Path(argv[1]).read_text()
+            continue
+        else:
+            pytest.skip(f"not a convexrope command: {stage}")
+        if argv and argv[0] in ("demo", "grasps") and not HAS_GRASPS:
+            pytest.skip("convexrope.grasps not present")
+        if argv and (argv[0] == "plot" or argv[0] == "demo") and not HAS_PLOT:
+            pytest.skip("needs matplotlib")
+        res = CliRunner().invoke(main, argv, input=stdin)
+        assert res.exit_code == 0, (cmd, res.output, res.stderr)
+        stdin = res.stdout
+        if "--json" in argv:
+            doc_of(res)
+    shutil.rmtree(tmp_path, ignore_errors=True)
+
+
+def test_flip_y_option():
+    doc = doc_of(run("ropes", DATA / "notch.xy", "--flip-y", "--json"))
+    assert doc["results"][0]["polygon"]["vertices"] == (np.array(NOTCH) * [1, -1]).tolist()
+    assert doc["results"][0]["properties"]["flip_y"] is True
+
+
+@pytest.mark.parametrize("name", ["yoke.xy", "parts.geojson", "hook.svg", "bracket.dxf"])
+def test_example_files_analyse(name):
+    doc = doc_of(run("ropes", ROOT / "examples" / name, "--json", "--quiet"))
+    assert doc["results"] and all(r["error"] is None for r in doc["results"])
+
+
+@needs_grasps
+def test_without_matplotlib_demo_still_runs_and_plot_exits_2(monkeypatch, tmp_path):
+    for name in list(sys.modules):
+        if name == "matplotlib" or name.startswith("matplotlib."):
+            monkeypatch.delitem(sys.modules, name)
+    monkeypatch.setitem(sys.modules, "matplotlib", None)  # import fails
+    res = run("demo", "-o", tmp_path / "d.png")
+    assert "no figure: figures need matplotlib: pip install 'convexrope[plot]'" in res.stderr
+    assert "== yoke" in res.stdout and not (tmp_path / "d.png").exists()
+    res = run("plot", DATA / "notch.xy", "-o", tmp_path / "p.png", code=2)
+    assert "pip install 'convexrope[plot]'" in res.stderr
