@@ -1,0 +1,669 @@
+"""Silhouettes from images: outer contours, simplified, analysed (extra
+``[image]``: scikit-image).
+
+The paper (Sec. I) names image interpretation as an application of the
+convex ropes.  :func:`analyse_image` takes a picture of a part (PNG, JPEG,
+TIFF, anything ``skimage.io.imread`` reads, or an array), and
+
+1. segments it (:func:`to_mask`): a binary image (at most two grey levels)
+   is its own mask; otherwise the grey levels are thresholded, at Otsu's
+   threshold by default or at a given fraction of full scale (0.5 is mid
+   grey, whatever the bit depth).  ``object`` says which side is the part:
+   ``"dark"`` (pixels below the threshold), ``"light"`` (above), or
+   ``"auto"`` (the side that covers less of the image border: the
+   background is what surrounds the part).  An image whose alpha channel is
+   not constant is segmented on its alpha: the opaque part is the object;
+2. extracts the outer contour of each 4-connected piece of the mask by
+   marching squares (``skimage.measure.find_contours`` at level 0.5, the
+   background taken as 8-connected), its holes filled (and counted);
+3. simplifies it by Douglas-Peucker (``skimage.measure.approximate_polygon``)
+   to ``tolerance`` pixels; if the result is not a simple polygon (checked
+   exactly) the tolerance is halved until it is (the raw marching-squares
+   contour is simple), and the tolerance used is reported;
+4. analyses each polygon with :func:`convexrope.ropes` and
+   :func:`convexrope.grasps` (by default with ``angle_tol`` =
+   :data:`DEFAULT_ANGLE_TOL`, since contours from pixels are parallel only
+   approximately).
+
+Coordinates
+-----------
+Pixel ``(row, col)`` has its centre at ``x = col``, ``y = row``: x to the
+right, **y down**, origin at the centre of the top-left pixel, as in the
+image itself.  With ``scale`` (physical units per pixel) every coordinate,
+width and gripper dimension is in physical units: ``(x, y) = scale * (col,
+row)``.  The library's senses (``"ccw"``/``"cw"``) and orientations are those
+of the x, y axes, so with y down a ``"ccw"`` turn looks clockwise on the
+screen.  Polygons are reported with the library's usual conventions:
+counterclockwise in (x, y) and starting at the lexicographically smallest
+vertex.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import warnings
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ._lift import _canonical_ring, _signed_area, analyse_polygon
+from ._validate import InvalidPolygonError, prepare
+
+__all__ = [
+    "DEFAULT_ANGLE_TOL",
+    "DEFAULT_TOLERANCE",
+    "ImageAnalysis",
+    "ImageContour",
+    "ImageError",
+    "ImageWarning",
+    "Piece",
+    "analyse_image",
+    "figure",
+    "outer_contours",
+    "read_image",
+    "simplify",
+    "to_mask",
+]
+
+#: Default Douglas-Peucker tolerance, in pixels.
+DEFAULT_TOLERANCE = 1.0
+
+#: Default parallelism tolerance (radians, 3 degrees) for grasps on image
+#: contours: an edge of L pixels simplified to 1 pixel has a direction
+#: uncertain by about 2/L radians.
+DEFAULT_ANGLE_TOL = math.radians(3.0)
+
+#: Pieces of the mask smaller than this many pixels are dropped as specks.
+DEFAULT_MIN_AREA = 16
+
+
+class ImageError(ValueError):
+    """An image cannot be read, or holds no object to analyse."""
+
+
+class ImageWarning(UserWarning):
+    """A contour was skipped or is suspect (the message names it)."""
+
+
+def _skimage():
+    try:
+        import skimage.measure  # noqa: F401
+    except ImportError as exc:  # pragma: no cover - exercised without the extra
+        raise ImportError(
+            "convexrope.images needs scikit-image: pip install 'convexrope[image]'"
+        ) from exc
+    import skimage
+
+    return skimage
+
+
+# -- reading and segmenting ----------------------------------------------
+
+
+def read_image(path) -> np.ndarray:
+    """The pixels of an image file (2D grey, or 3D with 3 or 4 channels).
+
+    Raises
+    ------
+    ImageError
+        If the file is missing or cannot be decoded.
+    """
+    _skimage()
+    import skimage.io
+
+    p = os.fspath(path)
+    if not os.path.exists(p):
+        raise ImageError(f"{p}: no such file")
+    if os.path.isdir(p):
+        raise ImageError(f"{p}: is a directory, not an image")
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            img = skimage.io.imread(p)
+    except Exception as exc:  # imageio/tifffile raise many kinds
+        raise ImageError(f"{p}: cannot read an image: {exc or type(exc).__name__}") from None
+    img = np.asarray(img)
+    if img.ndim == 3 and img.shape[0] in (3, 4) and img.shape[2] not in (3, 4):
+        img = np.moveaxis(img, 0, -1)  # channel-first TIFF
+    if img.ndim not in (2, 3) or (img.ndim == 3 and img.shape[2] not in (1, 2, 3, 4)):
+        raise ImageError(f"{p}: expected a 2D grey or colour image, got shape {img.shape}")
+    return img
+
+
+def _full_scale(img: np.ndarray) -> float:
+    if img.dtype == bool:
+        return 1.0
+    if np.issubdtype(img.dtype, np.integer):
+        return float(np.iinfo(img.dtype).max)
+    return 1.0
+
+
+def _gray(img: np.ndarray) -> tuple[np.ndarray, str]:
+    """Grey levels in [0, 1] (float) and what they were taken from."""
+    img = np.asarray(img)
+    if img.ndim == 3 and img.shape[2] == 1:
+        img = img[:, :, 0]
+    fs = _full_scale(img)
+    a = img.astype(np.float64) / fs
+    if a.ndim == 2:
+        return a, "grey"
+    ch = a.shape[2]
+    if ch in (2, 4):
+        alpha = a[:, :, -1]
+        if alpha.min() != alpha.max():
+            return alpha, "alpha"
+        a = a[:, :, :-1]
+    if a.shape[2] == 1:
+        return a[:, :, 0], "grey"
+    return a @ np.array([0.2125, 0.7154, 0.0721]), "luminance"
+
+
+def _border(a: np.ndarray) -> np.ndarray:
+    return np.concatenate([a[0], a[-1], a[1:-1, 0], a[1:-1, -1]])
+
+
+def to_mask(image, *, threshold=None, object: str = "auto") -> tuple[np.ndarray, dict]:
+    """Segment ``image`` (array) into a boolean object mask.
+
+    Parameters
+    ----------
+    threshold : None, "otsu" or float in [0, 1]
+        ``None``/``"otsu"``: Otsu's threshold (for an image with more than
+        two grey levels); a float is a fraction of full scale.
+    object : "auto", "dark" or "light"
+        Which side of the threshold is the part (see the module notes).
+
+    Returns
+    -------
+    (mask, info)
+        ``info``: ``source`` (grey, luminance, alpha, binary), ``threshold``
+        (fraction of full scale, None for a binary image), ``method``
+        (``binary``, ``otsu``, ``fixed``) and ``object`` (dark or light).
+    """
+    _skimage()
+    from skimage.filters import threshold_otsu
+
+    if object not in ("auto", "dark", "light"):
+        raise ValueError(f"object must be 'auto', 'dark' or 'light', got {object!r}")
+    img = np.asarray(image)
+    if img.ndim not in (2, 3) or min(img.shape[:2]) < 1:
+        raise ImageError(f"expected a 2D grey or colour image, got shape {img.shape}")
+    g, src = _gray(img)
+    if not np.all(np.isfinite(g)):
+        raise ImageError("the image has non-finite pixel values")
+    levels = np.unique(g)
+    if src == "alpha":
+        side = "light"
+    else:
+        side = object
+    if isinstance(threshold, str):
+        if threshold.lower() != "otsu":
+            raise ValueError(f"threshold must be 'otsu' or a number in [0, 1], got {threshold!r}")
+        threshold = None
+    if threshold is None and len(levels) <= 2:
+        if len(levels) == 1:
+            raise ImageError(
+                f"the image is uniform (every pixel is {levels[0]:.4g} of full scale): "
+                "there is no object to find"
+            )
+        t = 0.5 * float(levels[0] + levels[1])
+        method = "binary"
+    elif threshold is None:
+        t = float(threshold_otsu(g))
+        method = "otsu"
+    else:
+        t = float(threshold)
+        if not 0.0 <= t <= 1.0:
+            raise ValueError(f"threshold must be a fraction of full scale in [0, 1], got {t}")
+        method = "fixed"
+    light = g > t
+    if side == "auto":
+        # the background covers more of the border
+        side = "dark" if _border(light).mean() > 0.5 else "light"
+    mask = light if side == "light" else ~light
+    info = {"source": src, "method": method, "threshold": None if method == "binary" else t,
+            "object": side}
+    if not mask.any():
+        raise ImageError(
+            f"no object pixels: nothing is {side}er than the threshold {t:.4g} "
+            "(try --object or --threshold)"
+        )
+    if mask.all():
+        raise ImageError(
+            f"every pixel is {side}er than the threshold {t:.4g}: no background "
+            "(try --object or --threshold)"
+        )
+    return mask, info
+
+
+# -- contours ------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Piece:
+    """One 4-connected piece of a mask and its outer contour.
+
+    Attributes
+    ----------
+    contour : (m, 2) float64
+        Marching-squares outline (x = col, y = row), no repeated closing point.
+    area : int
+        Pixels of the piece (holes not filled).
+    holes : int
+        Holes in the piece.
+    touches_border : bool
+    bbox : (row0, col0, row1, col1)
+        Bounding box, rows and columns ``row0 <= r < row1``.
+    """
+
+    contour: np.ndarray
+    area: int
+    holes: int
+    touches_border: bool
+    bbox: tuple
+
+
+def outer_contours(mask, *, min_area: int = DEFAULT_MIN_AREA, messages=None) -> list:
+    """Outer contours of the 4-connected pieces of ``mask``, largest first.
+
+    Each contour is the marching-squares boundary (level 0.5) of the piece
+    with its holes filled, as an ``(m, 2)`` ring of ``(x, y) = (col, row)``
+    points (no repeated closing point).  Pieces of fewer than ``min_area``
+    pixels are dropped (reported in ``messages``).
+
+    Returns
+    -------
+    list of Piece
+    """
+    _skimage()
+    from scipy import ndimage
+    from skimage.measure import find_contours, label, regionprops
+
+    m = np.asarray(mask, dtype=bool)
+    if m.ndim != 2:
+        raise ImageError(f"a mask must be 2D, got shape {m.shape}")
+    msgs = messages if messages is not None else []
+    lab = label(m, connectivity=1)
+    h, w = m.shape
+    out = []
+    small = 0
+    eight = np.ones((3, 3), dtype=bool)
+    for reg in regionprops(lab):
+        if reg.area < min_area:
+            small += 1
+            continue
+        r0, c0, r1, c1 = reg.bbox
+        comp = np.pad(lab[r0:r1, c0:c1] == reg.label, 1)
+        filled = ndimage.binary_fill_holes(comp, structure=eight)
+        holes = int(label(filled & ~comp, connectivity=2).max())
+        cs = find_contours(filled.astype(np.float64), 0.5, fully_connected="low")
+        closed = [c for c in cs if len(c) >= 4 and np.array_equal(c[0], c[-1])]
+        if not closed:  # pragma: no cover - a padded filled piece always closes
+            msgs.append(f"piece at rows {r0}-{r1 - 1}, columns {c0}-{c1 - 1}: no closed contour")
+            continue
+        c = max(closed, key=lambda q: abs(_signed_area(q)))
+        xy = np.stack([c[:-1, 1] + (c0 - 1), c[:-1, 0] + (r0 - 1)], axis=1)
+        border = r0 == 0 or c0 == 0 or r1 == h or c1 == w
+        out.append(Piece(xy, int(reg.area), holes, bool(border), (r0, c0, r1, c1)))
+    if small:
+        msgs.append(f"{small} piece(s) smaller than {min_area} pixels dropped as specks")
+    out.sort(key=lambda b: (-abs(_signed_area(b.contour)), b.bbox))
+    return out
+
+
+def _is_simple(p: np.ndarray) -> bool:
+    try:
+        prepare(p, validate=True)
+    except InvalidPolygonError:
+        return False
+    return True
+
+
+def simplify(ring, tolerance: float = DEFAULT_TOLERANCE, *, max_halvings: int = 12):
+    """Douglas-Peucker simplification of a closed ring to ``tolerance`` that
+    stays a simple polygon.
+
+    The ring is started at its lexicographically smallest point (a convex
+    hull vertex, so a true corner is kept); if the simplified polygon is not
+    simple, or has fewer than 3 vertices, the tolerance is halved (at most
+    ``max_halvings`` times, then 0, which keeps every non-collinear point).
+
+    Returns
+    -------
+    (polygon, tolerance_used)
+        ``polygon`` is ``(n, 2)``, counterclockwise, starting at its
+        lexicographically smallest vertex.
+
+    Raises
+    ------
+    InvalidPolygonError
+        If even the unsimplified ring is not simple.
+    """
+    _skimage()
+    from skimage.measure import approximate_polygon
+
+    p = np.asarray(ring, dtype=np.float64).reshape(-1, 2)
+    if len(p) >= 2 and np.array_equal(p[0], p[-1]):
+        p = p[:-1]
+    if len(p) < 3:
+        raise InvalidPolygonError(f"a contour of {len(p)} points is not a polygon")
+    k = int(np.lexsort((p[:, 1], p[:, 0]))[0])
+    p = np.roll(p, -k, axis=0)
+    closed = np.vstack([p, p[:1]])
+    tol = float(tolerance)
+    if not tol >= 0:
+        raise ValueError(f"tolerance must be >= 0, got {tolerance}")
+    tries = [tol * 0.5**i for i in range(max_halvings + 1)] if tol > 0 else []
+    tries.append(0.0)
+    last = None
+    for t in tries:
+        q = approximate_polygon(closed, t)[:-1]
+        if len(q) < 3:
+            continue
+        last = q
+        if _is_simple(q):
+            return _canonical_ring(q), t
+    # the last attempt (tolerance 0) is the contour without collinear points
+    raise InvalidPolygonError(
+        "the contour is not a simple polygon even without simplification"
+        + ("" if last is None else f" ({len(last)} points)")
+    )
+
+
+# -- analysis ------------------------------------------------------------
+
+
+@dataclass(frozen=True, eq=False)
+class ImageContour:
+    """One analysed outer contour.
+
+    Attributes
+    ----------
+    index : int
+        Position in :attr:`ImageAnalysis.contours` (largest area first).
+    polygon_px : (n, 2)
+        The simplified polygon in pixels (x = column, y = row).
+    polygon : (n, 2)
+        The same in output units (``scale * polygon_px``); what was analysed.
+    tolerance : float
+        Douglas-Peucker tolerance used, pixels (may be below the one asked
+        for, to keep the polygon simple).
+    raw_points : int
+        Points of the marching-squares contour.
+    area_px : int
+        Pixels of the piece (holes not filled).
+    holes : int
+        Holes in the piece (filled for the contour; they cannot change what
+        is reachable from outside).
+    touches_border : bool
+        The piece touches the image border: its outline is cut by the frame.
+    ropes, grasps
+        Analysis of ``polygon`` (its own vertex numbering).
+    """
+
+    index: int
+    polygon_px: np.ndarray
+    polygon: np.ndarray
+    tolerance: float
+    raw_points: int
+    area_px: int
+    holes: int
+    touches_border: bool
+    ropes: object
+    grasps: object
+    grasp_dicts: list = field(repr=False, default_factory=list)
+
+    def to_dict(self) -> dict:
+        """JSON-ready dict (schema ``$defs/image_contour``): ``ropes`` is the
+        ropes record of a ``ropes`` document, ``grasps`` the planar grasp
+        records of a ``grasps`` document."""
+        from ._json import jsonable, ropes_record
+
+        return jsonable(
+            {
+                "index": self.index,
+                "polygon": self.polygon.tolist(),
+                "polygon_px": self.polygon_px.tolist(),
+                "tolerance_px": self.tolerance,
+                "raw_points": self.raw_points,
+                "area_px": self.area_px,
+                "holes": self.holes,
+                "touches_border": self.touches_border,
+                "visible": np.flatnonzero(self.ropes.visible).tolist(),
+                "ropes": ropes_record(self.ropes),
+                "grasps": self.grasp_dicts,
+            }
+        )
+
+
+@dataclass(frozen=True, eq=False)
+class ImageAnalysis:
+    """The result of :func:`analyse_image`.
+
+    Attributes
+    ----------
+    source : str
+    shape : (rows, cols)
+    image : ndarray
+        The pixels (for figures).
+    mask : (rows, cols) bool
+    segmentation : dict
+        As returned by :func:`to_mask`.
+    scale : float
+        Output units per pixel (1.0: pixels).
+    unit : str
+    contours : tuple of ImageContour
+    warnings : tuple of str
+    options : dict
+    """
+
+    source: str
+    shape: tuple
+    image: np.ndarray = field(repr=False)
+    mask: np.ndarray = field(repr=False)
+    segmentation: dict
+    scale: float
+    unit: str
+    contours: tuple
+    warnings: tuple
+    options: dict
+
+    def to_dict(self) -> dict:
+        """The ``image`` JSON document (schema version
+        :data:`convexrope._json.SCHEMA_VERSION`, ``$defs/image_document``)."""
+        from ._json import document, jsonable
+
+        return jsonable(
+            document(
+                "image",
+                source=self.source,
+                shape=list(self.shape),
+                coordinates=(
+                    "x = column, y = row (y down), origin at the centre of the top-left "
+                    "pixel, multiplied by scale"
+                ),
+                scale=self.scale,
+                unit=self.unit,
+                segmentation=self.segmentation,
+                options=self.options,
+                warnings=list(self.warnings),
+                contours=[c.to_dict() for c in self.contours],
+            )
+        )
+
+
+def _warn(msgs: list, text: str) -> None:
+    msgs.append(text)
+    warnings.warn(text, ImageWarning, stacklevel=3)
+
+
+def analyse_image(
+    source,
+    *,
+    threshold=None,
+    object: str = "auto",
+    tolerance: float = DEFAULT_TOLERANCE,
+    scale: float | None = None,
+    unit: str | None = None,
+    min_area: int = DEFAULT_MIN_AREA,
+    max_contours: int | None = None,
+    gripper=None,
+    angle_tol: float = DEFAULT_ANGLE_TOL,
+    kinds=("squeeze", "expansion"),
+    top: int | None = None,
+) -> ImageAnalysis:
+    """Segment an image, take its outer contours, simplify and analyse them.
+
+    Parameters
+    ----------
+    source : path or array
+        An image file, or pixels (2D grey, 3D colour, or a boolean mask).
+    threshold, object
+        See :func:`to_mask`.
+    tolerance : float
+        Douglas-Peucker tolerance in pixels (:func:`simplify`).
+    scale : float, optional
+        Physical units per pixel; coordinates, widths and the gripper are then
+        in those units.  Default 1 (pixels).
+    unit : str, optional
+        Name of the unit for reports (default ``"px"``, or ``"units"`` with a
+        scale).
+    min_area : int
+        Smallest piece kept, in pixels.
+    max_contours : int, optional
+        Analyse only the largest pieces.
+    gripper, angle_tol, kinds, top
+        As for :func:`convexrope.grasps` (``top`` per contour).
+
+    Raises
+    ------
+    ImageError
+        The image cannot be read, or has no object (or no piece of at least
+        ``min_area`` pixels whose contour could be analysed).
+    """
+    if isinstance(source, (str, os.PathLike)):
+        name = os.fspath(source)
+        img = read_image(source)
+    else:
+        name = "<array>"
+        img = np.asarray(source)
+    s = 1.0 if scale is None else float(scale)
+    if not (math.isfinite(s) and s > 0):
+        raise ValueError(f"scale must be a positive number, got {scale}")
+    unit = unit or ("px" if scale is None else "units")
+    mask, seg = to_mask(img, threshold=threshold, object=object)
+    msgs: list[str] = []
+    notes: list[str] = []
+    blobs = outer_contours(mask, min_area=min_area, messages=notes)
+    for t in notes:
+        _warn(msgs, f"{name}: {t}")
+    if max_contours is not None:
+        blobs = blobs[: int(max_contours)]
+    out = []
+    for k, b in enumerate(blobs):
+        where = (f"{name}: contour {k} (rows {b.bbox[0]}-{b.bbox[2] - 1}, "
+                 f"columns {b.bbox[1]}-{b.bbox[3] - 1})")
+        if b.touches_border:
+            _warn(msgs, f"{where} touches the image border: its outline is cut by the frame")
+        try:
+            poly_px, used = simplify(b.contour, tolerance)
+        except InvalidPolygonError as exc:
+            _warn(msgs, f"{where}: {exc}; skipped")
+            continue
+        if used < tolerance:
+            _warn(msgs, f"{where}: simplified to {used:.3g} px instead of {tolerance:.3g} px "
+                        "to keep the polygon simple")
+        poly = poly_px * s
+        try:
+            r, gs, dicts = analyse_polygon(poly, gripper=gripper, angle_tol=angle_tol,
+                                           kinds=kinds, top=top)
+        except InvalidPolygonError as exc:  # pragma: no cover - simplify checked it
+            _warn(msgs, f"{where}: cannot be analysed: {exc}; skipped")
+            continue
+        out.append(ImageContour(len(out), poly_px, poly, used, len(b.contour), b.area,
+                                b.holes, b.touches_border, r, gs, dicts))
+    if not out:
+        raise ImageError(
+            f"{name}: no contour to analyse"
+            + (f" ({'; '.join(msgs)})" if msgs else f" (no piece of {min_area} pixels or more)")
+        )
+    g = out[0].grasps.gripper if hasattr(out[0].grasps, "gripper") else gripper
+    opts = {
+        "threshold": seg["threshold"],
+        "object": seg["object"],
+        "tolerance_px": float(tolerance),
+        "min_area_px": int(min_area),
+        "angle_tol": float(angle_tol),
+        "kinds": list(kinds),
+        "top": top,
+        "gripper": None if g is None else {
+            "min_opening": g.min_opening, "max_opening": g.max_opening,
+            "finger_length": g.finger_length, "mu": g.mu,
+        },
+    }
+    return ImageAnalysis(name, tuple(mask.shape), img, mask, seg, s, unit, tuple(out),
+                         tuple(msgs), opts)
+
+
+# -- figure --------------------------------------------------------------
+
+
+def figure(analysis: ImageAnalysis, *, top: int = 3, size=None, dpi=100):
+    """A matplotlib Figure: the image with each contour's polygon, its visible
+    vertices (hidden ones as crosses) and the best ``top`` grasps of every
+    contour overlaid (drawn by :func:`convexrope.plotting.draw_grasp`), in
+    output units with y down as in the image."""
+    from matplotlib.figure import Figure
+
+    from . import plotting
+
+    h, w = analysis.shape
+    s = analysis.scale
+    if size is None:
+        asp = h / max(w, 1)
+        size = (7.0, max(3.5, min(10.0, 7.0 * asp)) + 0.8)
+    fig = Figure(figsize=size, dpi=dpi, layout="constrained")
+    ax = fig.add_subplot(1, 1, 1)
+    img = analysis.image
+    ext = (-0.5 * s, (w - 0.5) * s, (h - 0.5) * s, -0.5 * s)
+    # the picture is shown faded, so that the overlays stay readable
+    if img.ndim == 2 or (img.ndim == 3 and img.shape[2] == 1):
+        ax.imshow(np.asarray(img).reshape(h, w), cmap="gray", extent=ext, interpolation="nearest",
+                  alpha=0.45, gid="image")
+    else:
+        ax.imshow(img, extent=ext, interpolation="nearest", alpha=0.45, gid="image")
+    corners = [np.array([[ext[0], ext[2]], [ext[1], ext[3]]])]
+    pal = plotting.COLORS["grasps"]
+    rank = 0
+    for c in analysis.contours:
+        p = np.vstack([c.polygon, c.polygon[:1]])
+        ax.plot(p[:, 0], p[:, 1], color="#0072B2", lw=1.2, gid="polygon")
+        vis = c.ropes.visible
+        ax.scatter(c.polygon[vis, 0], c.polygon[vis, 1], s=10, color="#0072B2", zorder=5,
+                   gid="visible")
+        if (~vis).any():
+            ax.scatter(c.polygon[~vis, 0], c.polygon[~vis, 1], s=18, marker="x",
+                       color="#D55E00", zorder=5, gid="hidden")
+        fl = getattr(getattr(c.grasps, "gripper", None), "finger_length", math.inf)
+        for g in c.grasp_dicts[:top]:
+            rank += 1
+            corners.append(plotting.draw_grasp(
+                ax, c.ropes, g, pal[(rank - 1) % len(pal)], rank=rank, finger_length=fl,
+                label=plotting.grasp_label(rank, g)))
+    allc = np.vstack(corners)
+    lo, hi = allc.min(axis=0), allc.max(axis=0)
+    pad = 0.02 * float((hi - lo).max())
+    ax.set_xlim(lo[0] - pad, hi[0] + pad)
+    ax.set_ylim(hi[1] + pad, lo[1] - pad)  # y down, as in the image
+    ax.set_aspect("equal")
+    u = analysis.unit
+    ax.set_xlabel(f"x ({u}) = column" + ("" if s == 1 else f" x {s:g}"))
+    ax.set_ylabel(f"y ({u}) = row, down" + ("" if s == 1 else f" x {s:g}"))
+    ax.set_title(f"{os.path.basename(analysis.source)}: {len(analysis.contours)} contour(s)",
+                 fontsize=9)
+    handles, labels = ax.get_legend_handles_labels()
+    if handles:
+        fig.legend(handles, labels, loc="outside lower center", fontsize=7,
+                   ncols=min(2, len(handles)))
+    return fig
