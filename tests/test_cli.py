@@ -482,3 +482,244 @@ def test_without_matplotlib_demo_still_runs_and_plot_exits_2(monkeypatch, tmp_pa
     assert "== yoke" in res.stdout and not (tmp_path / "d.png").exists()
     res = run("plot", DATA / "notch.xy", "-o", tmp_path / "p.png", code=2)
     assert "pip install 'convexrope[plot]'" in res.stderr
+
+
+# --------------------------------------------------------------------------
+# mesh and image: schema documents
+# --------------------------------------------------------------------------
+HAS_MESH = all(importlib.util.find_spec(m) is not None for m in ("trimesh", "mapbox_earcut"))
+HAS_IMAGE = importlib.util.find_spec("skimage") is not None
+needs_mesh = pytest.mark.skipif(not HAS_MESH, reason="needs trimesh ([mesh] extra)")
+needs_image = pytest.mark.skipif(not HAS_IMAGE, reason="needs scikit-image ([image] extra)")
+needs_schema = pytest.mark.skipif(not HAS_SCHEMA, reason="needs jsonschema")
+BRACKET_STL = ROOT / "examples" / "bracket.stl"
+BRACKET_PNG = ROOT / "examples" / "bracket.png"
+
+
+def _is_pose(m):
+    a = np.asarray(m, dtype=float)
+    return (a.shape == (4, 4) and a[3].tolist() == [0, 0, 0, 1]
+            and np.allclose(a[:3, :3].T @ a[:3, :3], np.eye(3)))
+
+
+@needs_mesh
+@needs_schema
+@pytest.mark.parametrize("extra, mode, n_planes, along_axis", [
+    ([], "auto-extrusion", 1, True),
+    (["--heights", "1,4,7"], "planes", 3, True),
+    (["--heights", "2"], "plane", 1, True),
+    (["--heights", "10:40:3", "--normal", "1", "0", "0", "--kind", "squeeze"], "planes", 3,
+     False),
+    (["--origin", "30", "25", "4", "--normal", "0", "1", "0", "--top", "2"], "plane", 1, False),
+])
+def test_mesh_json_is_a_schema_document(extra, mode, n_planes, along_axis):
+    doc = doc_of(run("mesh", BRACKET_STL, "--json", *extra))
+    assert doc["schema_version"] == _json.SCHEMA_VERSION and doc["kind"] == "mesh"
+    assert doc["convexrope_version"] == convexrope.__version__
+    assert list(doc)[:3] == ["schema_version", "kind", "convexrope_version"]
+    assert "results" not in doc and "error" not in doc
+    assert doc["mode"] == mode and len(doc["planes"]) == n_planes
+    assert doc["mesh"]["source"] == str(BRACKET_STL) and doc["mesh"]["watertight"] is True
+    assert doc["options"]["gripper"]["max_opening"] == "inf"
+    assert doc["grasps"] and [g["rank"] for g in doc["grasps"]] == list(
+        range(1, len(doc["grasps"]) + 1))
+    assert doc["extrusion"]["axis"] == [0, 0, 1]
+    for g in doc["grasps"]:
+        assert _is_pose(g["pose"]) and np.allclose(np.asarray(g["pose"])[:3, 3], g["center"])
+        assert set(g["grasp_2d"]) >= {"contacts", "depth", "pose", "score"}
+        # planes across the extrusion axis: the grasps hold along it, cap to cap
+        assert g["axis_range"] == ([0, 8] if along_axis else None)
+        assert (g["contact_faces"] is None) == (not along_axis)
+    # the sections hold the same ropes records as a ``ropes`` document
+    for s in doc["sections"]:
+        assert _is_pose(s["plane"]["matrix"])
+        r = convexrope.ropes(np.asarray(s["polygon"]))
+        assert s["ropes"] == json.loads(_json.dumps(_json.ropes_record(r)))
+        assert len(s["polygon_3d"]) == len(s["polygon"]) == s["ropes"]["n"]
+    # and read back: one Ropes per section
+    back = _json.from_json(json.dumps(doc))
+    assert [b.n for b in back] == [s["ropes"]["n"] for s in doc["sections"]]
+
+
+@needs_mesh
+@needs_schema
+def test_mesh_json_matches_the_library():
+    from convexrope import slicing
+
+    doc = doc_of(run("mesh", BRACKET_STL, "--json", "--heights", "1,4,7", "--angle-tol",
+                     "0", "--max-opening", "55"))
+    from convexrope.grasps import Gripper
+
+    res = slicing.analyse_mesh(
+        BRACKET_STL, slicing.parallel_planes((0, 0, 1), [1, 4, 7]), angle_tol=0.0,
+        gripper=Gripper(max_opening=55), name=str(BRACKET_STL))
+    lib = res.to_dict()
+    _json.validate(lib)
+    assert doc == json.loads(_json.dumps(lib))
+
+
+@needs_image
+@needs_schema
+@pytest.mark.parametrize("extra", [
+    [],
+    ["--scale", "0.25", "--unit", "mm", "--max-opening", "55", "--kind", "squeeze"],
+    ["--threshold", "0.5", "--object", "dark", "--top", "2", "--tolerance", "2"],
+])
+def test_image_json_is_a_schema_document(extra):
+    doc = doc_of(run("image", BRACKET_PNG, "--json", *extra))
+    assert doc["schema_version"] == _json.SCHEMA_VERSION and doc["kind"] == "image"
+    assert doc["convexrope_version"] == convexrope.__version__
+    assert list(doc)[:3] == ["schema_version", "kind", "convexrope_version"]
+    assert "results" not in doc and "error" not in doc
+    assert doc["source"] == str(BRACKET_PNG) and len(doc["shape"]) == 2
+    seg = doc["segmentation"]
+    assert (seg["threshold"] is None) == (seg["method"] == "binary")
+    (c,) = doc["contours"]
+    assert c["grasps"]
+    r = convexrope.ropes(np.asarray(c["polygon"]))
+    assert c["ropes"] == json.loads(_json.dumps(_json.ropes_record(r)))
+    assert c["visible"] == np.flatnonzero(r.visible).tolist()
+    (back,) = _json.from_json(json.dumps(doc))
+    assert back.n == c["ropes"]["n"]
+
+
+@needs_schema
+@pytest.mark.parametrize("cmd, make, error", [
+    pytest.param("mesh", lambda p: p.with_suffix(".stl").write_text("solid x\nnot a mesh\n"),
+                 "MeshError", marks=needs_mesh),
+    pytest.param("mesh", None, "MeshError", marks=needs_mesh),
+    pytest.param("image", lambda p: p.with_suffix(".png").write_bytes(b"not an image"),
+                 "ImageError", marks=needs_image),
+    pytest.param("image", None, "ImageError", marks=needs_image),
+])
+def test_mesh_and_image_failures_print_an_error_document(tmp_path, cmd, make, error):
+    path = tmp_path / "part"
+    path = path.with_suffix(".stl" if cmd == "mesh" else ".png")
+    if make is not None:
+        make(path)
+    res = run(cmd, path, "--json", code=1)
+    doc = doc_of(res)
+    assert doc["kind"] == cmd and doc["schema_version"] == _json.SCHEMA_VERSION
+    assert doc["source"] == str(path) and doc["error"]["type"] == error
+    assert set(doc) == {"schema_version", "kind", "convexrope_version", "source", "error"}
+    assert res.stderr.startswith("error: ") and "Traceback" not in res.stderr
+    # without --json: nothing on stdout
+    assert run(cmd, path, code=1).stdout == ""
+
+
+@needs_mesh
+@needs_schema
+def test_mesh_section_error_document_and_one_document_only(tmp_path):
+    doc = doc_of(run("mesh", BRACKET_STL, "--json", "--heights", "100", code=1))
+    assert doc["error"]["type"] == "SectionError" and "no section polygon" in doc["error"][
+        "message"]
+    # a failure after the analysis was printed (the .npz cannot be written):
+    # still exactly one document on stdout
+    res = run("mesh", BRACKET_STL, "--json", "--npz", tmp_path / "no" / "such" / "g.npz",
+              code=1)
+    doc = doc_of(res)
+    assert "error" not in doc and doc["sections"]
+    assert res.stderr.startswith("error: ")
+
+
+def _corrupt(doc, path, value=None, delete=False):
+    d = json.loads(json.dumps(doc))
+    *head, last = path
+    node = d
+    for k in head:
+        node = node[k]
+    if delete:
+        del node[last]
+    else:
+        node[last] = value(node[last]) if callable(value) else value
+    return d
+
+
+MESH_CORRUPTIONS = [
+    ("pose with 3 rows", ("grasps", 0, "pose"), lambda m: m[:3]),
+    ("pose with 5 rows", ("grasps", 0, "pose"), lambda m: m + [[0, 0, 0, 1]]),
+    ("pose row of 3", ("grasps", 0, "pose", 1), lambda r: r[:3]),
+    ("pose last row", ("grasps", 0, "pose", 3), [0, 0, 1, 1]),
+    ("pose not numbers", ("grasps", 0, "pose", 0, 0), "0"),
+    ("plane matrix 3x4", ("planes", 0, "matrix"), lambda m: m[:3]),
+    ("section grasp pose 4x3", ("sections", 0, "grasps", 0, "pose"),
+     lambda m: [r[:3] for r in m]),
+    ("no rank", ("grasps", 0, "rank"), None),
+    ("rank 0", ("grasps", 0, "rank"), 0),
+    ("grasp_2d not a grasp", ("grasps", 0, "grasp_2d", "contacts"), []),
+    ("center in 2D", ("grasps", 0, "center"), [1.0, 2.0]),
+    ("bad kind", ("grasps", 0, "kind"), "pinch"),
+    ("unknown key", ("grasps", 0, "extra"), 1),
+    ("infinity as a number string", ("options", "gripper", "max_opening"), "Infinity"),
+    ("gripper missing", ("options", "gripper"), None),
+    ("ropes record incomplete", ("sections", 0, "ropes", "hidden"), None),
+    ("section polygon of 2", ("sections", 0, "polygon"), lambda p: p[:2]),
+    ("extrusion axis 2D", ("extrusion", "axis"), [0.0, 1.0]),
+    ("no sections", ("sections",), []),
+    ("bad mode", ("mode",), "auto"),
+    ("no schema_version", ("schema_version",), None),
+    ("wrong schema_version", ("schema_version",), "2.0"),
+    ("kind image", ("kind",), "image"),
+    ("results", ("results",), []),
+]
+
+
+@needs_mesh
+@needs_schema
+@pytest.mark.parametrize("what, path, value", MESH_CORRUPTIONS,
+                         ids=[c[0] for c in MESH_CORRUPTIONS])
+def test_corrupted_mesh_documents_fail_validation(what, path, value):
+    import jsonschema
+
+    doc = json.loads(run("mesh", BRACKET_STL, "--json").stdout)
+    _json.validate(doc)
+    bad = _corrupt(doc, path, value, delete=value is None)
+    with pytest.raises(jsonschema.ValidationError):
+        _json.validate(bad)
+
+
+IMAGE_CORRUPTIONS = [
+    ("threshold with binary", ("segmentation", "threshold"), 0.5),
+    ("threshold above 1", ("options", "threshold"), 1.5),
+    ("shape of 3", ("shape",), [1, 2, 3]),
+    ("scale 0", ("scale",), 0),
+    ("no contours", ("contours",), []),
+    ("contour polygon of 2", ("contours", 0, "polygon"), lambda p: p[:2]),
+    ("contour point in 3D", ("contours", 0, "polygon_px", 0), [0.0, 0.0, 0.0]),
+    ("grasp record incomplete", ("contours", 0, "grasps", 0, "pose"), None),
+    ("ropes as Ropes.to_dict", ("contours", 0, "ropes", "raw_cw_source"), None),
+    ("segmentation source", ("segmentation", "source"), "binary"),
+    ("missing warnings", ("warnings",), None),
+    ("error and analysis", ("error",), {"type": "X", "message": "y"}),
+]
+
+
+@needs_image
+@needs_schema
+@pytest.mark.parametrize("what, path, value", IMAGE_CORRUPTIONS,
+                         ids=[c[0] for c in IMAGE_CORRUPTIONS])
+def test_corrupted_image_documents_fail_validation(what, path, value):
+    import jsonschema
+
+    doc = json.loads(run("image", BRACKET_PNG, "--json").stdout)
+    _json.validate(doc)
+    bad = _corrupt(doc, path, value, delete=value is None)
+    with pytest.raises(jsonschema.ValidationError):
+        _json.validate(bad)
+
+
+@needs_schema
+def test_failure_documents_are_strict():
+    import jsonschema
+
+    ok = _json.document("mesh", source="a.stl",
+                        error=_json.error_record(ValueError("bad")))
+    _json.validate(ok)
+    _json.validate(dict(ok, kind="image"))
+    for bad in (dict(ok, kind="ropes"), dict(ok, mode="plane"),
+                {k: v for k, v in ok.items() if k != "error"},
+                dict(ok, error={"type": "ValueError"})):
+        with pytest.raises(jsonschema.ValidationError):
+            _json.validate(bad)
+    with pytest.raises(ValueError, match="no results"):
+        _json.document("mesh", [{}])

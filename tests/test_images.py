@@ -356,3 +356,28 @@ def test_example_png():
     ring = Polygon(BRACKET).exterior
     assert max(ring.distance(Point(*p)) for p in mm) <= 0.3
     assert c.ropes.visible.all()
+
+
+# -- JSON schema -------------------------------------------------------------
+
+
+@pytest.mark.parametrize("kw", [{}, {"scale": 0.25, "unit": "mm", "top": 2},
+                                {"threshold": 0.5, "object": "dark", "kinds": ("squeeze",)}],
+                         ids=["pixels", "scaled", "fixed"])
+@pytest.mark.parametrize("name,poly,shape", CASES, ids=[c[0] for c in CASES])
+def test_to_dict_is_a_schema_document(name, poly, shape, kw):
+    pytest.importorskip("jsonschema")
+    from convexrope import _json
+
+    img = P.rasterize(poly, shape)
+    if kw.get("threshold") is not None:  # more than two grey levels: a threshold applies
+        img = img.astype(float) / 255.0 * 0.8 + 0.1
+    res = images.analyse_image(img, **kw)
+    d = json.loads(_json.dumps(res.to_dict()))
+    _json.validate(d)
+    assert d["schema_version"] == _json.SCHEMA_VERSION and d["kind"] == "image"
+    assert d["segmentation"]["method"] == ("fixed" if "threshold" in kw else "binary")
+    for c, cd in zip(res.contours, d["contours"], strict=True):
+        assert cd["ropes"] == json.loads(_json.dumps(_json.ropes_record(c.ropes)))
+        assert cd["grasps"] == json.loads(_json.dumps(c.grasp_dicts))
+    assert [r.n for r in _json.from_json(d)] == [c.ropes.n for c in res.contours]

@@ -587,3 +587,45 @@ def test_example_files_are_small_and_work():
     got = sorted(map(tuple, np.round(s.piece.polygon_3d[:, :2], 4).tolist()))
     assert got == sorted(map(tuple, BRACKET.tolist()))
     assert not math.isnan(res.grasps[0].width)
+
+
+# -- JSON schema -------------------------------------------------------------
+
+
+def _mesh_cases():
+    from convexrope.grasps import Gripper
+
+    plate = P.plate_with_slot()
+    rot, _ = P.transformed(P.extruded("u_channel", 10.0), 3)
+    return [
+        ("extrusion", P.extruded("u_channel", 10.0), "auto", {"top": 3}),
+        ("holes", plate, "auto", {"gripper": Gripper(max_opening=40.0, finger_length=8.0)}),
+        ("principal", P.tapered_l(), "auto", {}),
+        ("two pieces", P.two_blocks(), slicing.plane((0, 5, 0), (0, 1, 0)), {}),
+        ("rotated", rot, "auto", {"kinds": ("squeeze",)}),
+        ("skipped planes", P.extruded("l_bracket", 20.0),
+         slicing.parallel_planes((0, 0, 1), [-5.0, 10.0, 20.0]), {}),
+    ]
+
+
+@pytest.mark.parametrize("i", range(6), ids=["extrusion", "holes", "principal", "two pieces",
+                                              "rotated", "skipped planes"])
+def test_to_dict_is_a_schema_document(i):
+    pytest.importorskip("jsonschema")
+    from convexrope import _json
+
+    _, mesh, planes, kw = _mesh_cases()[i]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", slicing.SectionWarning)
+        res = slicing.analyse_mesh(mesh, planes, **kw)
+    d = json.loads(_json.dumps(res.to_dict()))
+    _json.validate(d)
+    assert d["schema_version"] == _json.SCHEMA_VERSION and d["kind"] == "mesh"
+    assert d["warnings"] == list(res.warnings)
+    assert len(d["sections"]) == len(res.sections) and len(d["grasps"]) == len(res.grasps)
+    for s, sd in zip(res.sections, d["sections"], strict=True):
+        assert sd["ropes"] == json.loads(_json.dumps(_json.ropes_record(s.ropes)))
+        assert len(sd["holes"]) == len(s.piece.holes)
+    for g, gd in zip(res.grasps, d["grasps"], strict=True):
+        assert np.array_equal(np.array(gd["pose"]), g.pose)
+    assert [r.n for r in _json.from_json(d)] == [s.ropes.n for s in res.sections]

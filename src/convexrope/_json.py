@@ -270,12 +270,18 @@ def from_json(text_or_doc) -> list:
     (re-analysed from the stored vertices), for ``grasps`` documents a list
     of :class:`~convexrope.grasps.Grasps` (recomputed with the stored gripper
     and options), for ``polygons`` documents a list of (n, 2) arrays.  Failed
-    results give ``None`` in their place.
+    results give ``None`` in their place.  For ``mesh`` and ``image``
+    documents a list of :class:`~convexrope.Ropes`, one per section or
+    contour (its 2D ``polygon`` re-analysed; empty for a failure document).
     """
     from .ropes import ropes
 
     doc = loads(text_or_doc) if isinstance(text_or_doc, (str, bytes)) else text_or_doc
     kind = doc.get("kind")
+    if kind in ("mesh", "image"):
+        parts = doc.get("sections" if kind == "mesh" else "contours") or []
+        return [ropes(np.asarray(p["polygon"], dtype=np.float64).reshape(-1, 2))
+                for p in parts]
     out: list = []
     for res in doc.get("results", []):
         poly = res.get("polygon")

@@ -4,8 +4,10 @@ Plain click commands (:data:`mesh_cmd`, :data:`image_cmd`), registered into
 the ``convexrope`` group by ``main.add_command(...)``; they also run on their
 own (``click.testing.CliRunner().invoke(mesh_cmd, [...])``).
 
-Output: a table on standard output, or with ``--json`` one JSON document
-(``"kind": "mesh"`` or ``"image"``); warnings and notes go to standard error.
+Output: a table on standard output, or with ``--json`` one JSON document of
+the versioned schema (``convexrope/schema/convexrope.schema.json``, ``"kind":
+"mesh"`` or ``"image"``; for a part that cannot be analysed, a document with
+only ``source`` and ``error``); warnings and notes go to standard error.
 Exit codes as for the other commands: 0 success, 1 invalid input (a file that
 cannot be read, a mesh with no usable section, an image with no object), 2
 usage error (bad option, optional extra not installed).  No traceback unless
@@ -47,9 +49,35 @@ class _MissingExtra(Exception):
     pass
 
 
+class _JsonOut:
+    """The ``--json`` output of one command: the analysis document, or, when
+    the part cannot be analysed (exit code 1), a valid document of the same
+    kind with only ``source`` and ``error`` (as the other commands print a
+    failed result), unless the analysis document was printed already."""
+
+    def __init__(self, kind: str, source: str, as_json: bool, indent):
+        self.kind, self.source, self.as_json, self.indent = kind, source, as_json, indent
+        self.printed = False
+
+    def echo(self, doc: dict) -> None:
+        from . import _json
+
+        click.echo(_json.dumps(doc, self.indent))
+        self.printed = True
+
+    def failed(self, exc: BaseException) -> None:
+        if not self.as_json or self.printed:
+            return
+        from . import _json
+
+        self.echo(_json.document(self.kind, source=self.source,
+                                 error=_json.error_record(exc)))
+
+
 @contextlib.contextmanager
-def _guard(debug: bool):
-    """Exceptions to one-line messages and exit codes."""
+def _guard(debug: bool, out: _JsonOut | None = None):
+    """Exceptions to one-line messages and exit codes (and, with ``out``, to
+    a failure document under ``--json`` for exit code 1)."""
     debug = debug or _root_flag("debug")
     try:
         yield
@@ -64,12 +92,16 @@ def _guard(debug: bool):
         if debug:
             traceback.print_exc()
         click.echo(f"error: {exc}", err=True)
+        if out is not None:
+            out.failed(exc)
         sys.exit(EXIT_INVALID)
     except Exception as exc:  # noqa: BLE001 - last line of defence
         if debug:
             traceback.print_exc()
         click.echo(f"error: {type(exc).__name__}: {exc} (run with --debug for the traceback)",
                    err=True)
+        if out is not None:
+            out.failed(exc)
         sys.exit(EXIT_INVALID)
 
 
@@ -301,9 +333,10 @@ def mesh_cmd(part, origin, normal, heights, auto, tolerance, min_opening, max_op
     hs = _heights(heights) if heights is not None else None
     if plot_path is not None:
         _plot_format(plot_path)
-    with _guard(debug):
+    out = _JsonOut("mesh", part, as_json, indent)
+    with _guard(debug, out):
         _need("trimesh", "mesh", "convexrope mesh")
-        from . import _json, slicing
+        from . import slicing
 
         gripper = _gripper(min_opening, max_opening, finger_length, mu)
         mesh = slicing.load_mesh(part)
@@ -324,7 +357,7 @@ def mesh_cmd(part, origin, normal, heights, auto, tolerance, min_opening, max_op
                 kinds=_kinds(grasp_kind), top=top, tolerance=tolerance, name=part)
         _echo_warnings(res.warnings, quiet)
         if as_json:
-            click.echo(_json.dumps(res.to_dict(), indent))
+            out.echo(res.to_dict())
         else:
             click.echo(mesh_table(res))
         if npz_path is not None:
@@ -428,9 +461,10 @@ def image_cmd(part, threshold, object_side, tolerance, scale, unit, min_area, ma
     t = _threshold(threshold)
     if plot_path is not None:
         _plot_format(plot_path)
-    with _guard(debug):
+    out = _JsonOut("image", part, as_json, indent)
+    with _guard(debug, out):
         _need("skimage", "image", "convexrope image")
-        from . import _json, images
+        from . import images
 
         gripper = _gripper(min_opening, max_opening, finger_length, mu)
         with warnings.catch_warnings():
@@ -442,7 +476,7 @@ def image_cmd(part, threshold, object_side, tolerance, scale, unit, min_area, ma
                 top=top)
         _echo_warnings(res.warnings, quiet)
         if as_json:
-            click.echo(_json.dumps(res.to_dict(), indent))
+            out.echo(res.to_dict())
         else:
             click.echo(image_table(res))
         if plot_path is not None:
