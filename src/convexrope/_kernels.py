@@ -229,57 +229,47 @@ def rope_pass(x, y, stats):
             tv = _turn(jx, jy, vx, vy, ix, iy)
             if tv < 0:
                 break
-            if tv == 0:
-                if sp > 2 * n + 8:
-                    raise ValueError("convex path overflow: the polygon is not simple")
-                # i lies straight on beyond v, on the ray from j through v:
-                # the rope to i passes through v, so v is i's source (the
-                # nearest vertex on the bounding ray).  The paper stops here
-                # and gives i the farther source j.
-                if sp + 3 >= cap:
-                    hul, ang, cap = _grow_stack(hul, ang, sp)
-                ang[sp + 1] = _add_turn(ang[sp], x, y, hul[sp - 1], j, v)
-                turns += 1
-                sp += 1
-                hul[sp] = v
-                pushes += 1
-                continue
-            # Case C: segment (i-1, i) cuts the path segment (j, v).
-            tests += 1
-            xs = _line_meets_segment(vx, vy, jx, jy, x[i - 1], y[i - 1], ix, iy)
-            # Case B: v is concave with respect to j and i: following the
-            # path to j, then to v, then along edge (v, v+1) winds once more
-            # than the boundary does.
-            rm = False
-            if not xs:
-                wv = _add_turn(ang[sp], x, y, hul[sp - 1], j, v)
-                wv1 = _add_turn(wv, x, y, j, v, v + 1)
-                turns += 2
-                rm = wv1 > cum[v + 1]
-            if xs or rm:
-                # Old most-CW is invalid: v is not externally visible and
-                # neither is any vertex from v to i-1.  Unlink v and cut the
-                # record of sources back to v; a killed entry stores -2-v'
-                # so that runs killed earlier are skipped in one step.
-                head[j] = nxt[m]
-                kill = i - 1
-                while kill >= v:
-                    dead = source[kill]
-                    source[kill] = -2 - v
-                    if dead < -1:
-                        kill = -dead - 2
-                    kill -= 1
-            else:
-                # Case A: stack_sp is wrong; extend the path through v.
-                if sp > 2 * n + 8:
-                    raise ValueError("convex path overflow: the polygon is not simple")
-                if sp + 3 >= cap:
-                    hul, ang, cap = _grow_stack(hul, ang, sp)
-                ang[sp + 1] = _add_turn(ang[sp], x, y, hul[sp - 1], j, v)
-                turns += 1
-                sp += 1
-                hul[sp] = v
-                pushes += 1
+            # tv == 0: i lies straight on beyond v, on the ray from j through
+            # v, so the rope to i passes through v and v is i's source (the
+            # nearest vertex on the bounding ray); the paper stops here and
+            # gives i the farther source j.  We extend the path as in case A.
+            if tv > 0:
+                # Case C: segment (i-1, i) cuts the path segment (j, v).
+                tests += 1
+                xs = _line_meets_segment(vx, vy, jx, jy, x[i - 1], y[i - 1], ix, iy)
+                # Case B: v is concave with respect to j and i: following the
+                # path to j, then to v, then along edge (v, v+1) winds once
+                # more than the boundary does.
+                rm = False
+                if not xs:
+                    wv = _add_turn(ang[sp], x, y, hul[sp - 1], j, v)
+                    wv1 = _add_turn(wv, x, y, j, v, v + 1)
+                    turns += 2
+                    rm = wv1 > cum[v + 1]
+                if xs or rm:
+                    # Old most-CW is invalid: v is not externally visible and
+                    # neither is any vertex from v to i-1.  Unlink v and cut
+                    # the record of sources back to v; a killed entry stores
+                    # -2-v' so that runs killed earlier are skipped in one step.
+                    head[j] = nxt[m]
+                    kill = i - 1
+                    while kill >= v:
+                        dead = source[kill]
+                        source[kill] = -2 - v
+                        if dead < -1:
+                            kill = -dead - 2
+                        kill -= 1
+                    continue
+            # Case A: stack_sp is wrong; extend the path through v.
+            if sp > 2 * n + 8:
+                raise ValueError("convex path overflow: the polygon is not simple")
+            if sp + 3 >= cap:
+                hul, ang, cap = _grow_stack(hul, ang, sp)
+            ang[sp + 1] = _add_turn(ang[sp], x, y, hul[sp - 1], j, v)
+            turns += 1
+            sp += 1
+            hul[sp] = v
+            pushes += 1
         j = hul[sp]
         source[i] = j
         vtx[nodes] = i
