@@ -768,9 +768,7 @@ def main(argv=None):
         print(msg, file=sys.stderr, flush=True)
 
     t_start = time.perf_counter()
-    cmd = "PYTHONPATH=src " + " ".join(
-        [os.path.relpath(sys.executable) if not os.path.isabs(sys.executable)
-         else sys.executable, os.path.relpath(__file__, ROOT), *sys.argv[1:]])
+    cmd = " ".join(["python", os.path.relpath(__file__, ROOT), *sys.argv[1:]])
     info = machine_info()
     log(info)
     t_warm = warm_up(log)
