@@ -7,20 +7,20 @@ model of ``convexrope.grasps`` directly from its definition:
 A finger is a closed half-line F_T = {o + t d : t <= T} on a line L with
 approach direction d (from the palm at t = -inf toward the part); T is the
 tip.  Walking along L from the palm, the polygon P meets L in components
-K_1, K_2, ... (points or segments, in increasing t).  Let I be the first t
+K_1, K_2, ... (points or segments, in increasing t).  Let tin be the first t
 at which L enters the interior of P.  For k = 1, 2, ... the finger that
 reaches K_k touches K_1 .. K_k; it is valid while
 
-* K_k starts at or before I (the finger never enters the interior),
-* every touched point with t < I is touched from one side s of L: P lies
+* K_k starts at or before tin (the finger never enters the interior),
+* every touched point with t < tin is touched from one side s of L: P lies
   locally in the closed half-plane on side s (s = +1 left of d: sense
   'ccw'; -1 right: 'cw'), the same s for all,
-* (a component that begins exactly at I counts only if it is a vertex and
+* (a component that begins exactly at tin counts only if it is a vertex and
   an earlier component fixed s: the tip rests on it.)
 
 Its record: the vertices touched (in t order), the sense, 'edge' (one
 component) or 'virtual' (several), and the tip range [start of K_k,
-min(start of K_{k+1}, I)].  Records with one vertex only are single-vertex
+min(start of K_{k+1}, tin)].  Records with one vertex only are single-vertex
 contacts; they exist for a continuum of directions, so they are generated
 only for the direction of a partner record: vertex v with direction d and
 sense s needs both neighbours of v strictly on side s, v convex, and no
@@ -137,7 +137,7 @@ def _wedge_in_halfplane(P, v, rx, ry):
 def _line(P, ox, oy, dx, dy):
     """Components of P on the line o + t d: list of dicts with keys lo, hi
     (Fractions), items [(t, kind, vertex)] with kind 'v' vertex or 'x'
-    crossing, gaps [(t0, t1, 'b' boundary side | 'i' interior)]; and I."""
+    crossing, gaps [(t0, t1, 'b' boundary side | 'i' interior)]; and tin."""
     n = P.n
     dd = dx * dx + dy * dy
     pts = {}
@@ -182,10 +182,10 @@ def _line(P, ox, oy, dx, dy):
             continue
         tm = (t0 + t1) / 2
         gaps.append((t0, t1, "i" if P.inside(ox + tm * dx, oy + tm * dy) else "o"))
-    I = math.inf
+    tin = math.inf
     for t0, _, g in gaps:
         if g == "i":
-            I = t0
+            tin = t0
             break
     comps = []
     cur = None
@@ -200,7 +200,7 @@ def _line(P, ox, oy, dx, dy):
         else:
             comps.append(cur)
             cur = None
-    return comps, I
+    return comps, tin
 
 
 def _side_of_vertex(P, v, dx, dy):
@@ -216,36 +216,38 @@ def _side_of_vertex(P, v, dx, dy):
 
 def _walk(P, ox, oy, dx, dy):
     """Surface records (>= 2 vertices) on the line o + t d, approach d."""
-    comps, I = _line(P, ox, oy, dx, dy)
+    comps, tin = _line(P, ox, oy, dx, dy)
     recs = []
     sigma = {1, -1}
     verts = []
     for k, c in enumerate(comps):
-        if c["lo"] > I:
+        if c["lo"] > tin:
             break
         nxt_lo = comps[k + 1]["lo"] if k + 1 < len(comps) else math.inf
-        if c["lo"] == I:
+        if c["lo"] == tin:
             it = c["items"][0]
             if k == 0 or it[1] != "v" or len(sigma) != 1:
                 break
             vs = verts + [it[2]]
-            recs.append(_rec(P, vs, sigma, k, c["lo"], I, ox, oy, dx, dy))
+            if recs and recs[-1]["end"] == _pt(ox, oy, dx, dy, c["lo"]):
+                recs[-1]["end_open"] = True
+            recs.append(_rec(P, vs, sigma, k, c["lo"], tin, ox, oy, dx, dy))
             break
         ok = True
         part = []
         for it in c["items"]:
-            if it[0] > I:
+            if it[0] > tin:
                 break
             part.append(it)
-            if it[0] == I:
+            if it[0] == tin:
                 continue  # the tip may rest there
             if it[1] == "x":
                 ok = False
                 break
             sigma &= _side_of_vertex(P, it[2], dx, dy)
         if ok:
-            for t0, t1, g in c["gaps"]:
-                if t1 > I:
+            for _t0, t1, g in c["gaps"]:
+                if t1 > tin:
                     break
                 if g == "i":
                     ok = False
@@ -255,8 +257,10 @@ def _walk(P, ox, oy, dx, dy):
             break
         verts = verts + [it[2] for it in part if it[1] == "v"]
         if len(verts) >= 2:
-            recs.append(_rec(P, verts, sigma, k, c["lo"], min(nxt_lo, I), ox, oy, dx, dy))
-        if I <= c["hi"]:
+            if recs and recs[-1]["end"] == _pt(ox, oy, dx, dy, c["lo"]):
+                recs[-1]["end_open"] = True  # this depth belongs to the new record
+            recs.append(_rec(P, verts, sigma, k, c["lo"], min(nxt_lo, tin), ox, oy, dx, dy))
+        if tin <= c["hi"]:
             break
     return recs
 
@@ -276,6 +280,7 @@ def _rec(P, verts, sigma, k, t0, t1, ox, oy, dx, dy):
         "d": (dx, dy),
         "start": _pt(ox, oy, dx, dy, t0),
         "end": _pt(ox, oy, dx, dy, t1),
+        "end_open": False,
         "first": P.p(verts[0]),
         "head": P.p(verts[-1]),
     }
@@ -313,14 +318,17 @@ def _vertex_record(P, v, dx, dy, s):
     a, b = P.prv[v], P.nxt[v]
     if _cross(vx - P.X[a], vy - P.Y[a], P.X[b] - vx, P.Y[b] - vy) <= 0:  # not convex
         return None
-    comps, I = _line(P, vx, vy, dx, dy)
+    comps, tin = _line(P, vx, vy, dx, dy)
     if comps[0]["lo"] != 0:
         return None
     t1 = comps[1]["lo"] if len(comps) > 1 else math.inf
-    t1 = min(t1, I)
+    t1 = min(t1, tin)
+    end = _pt(vx, vy, dx, dy, t1)
+    # open if the finger reaching that depth makes the next record's contact
+    nxt = [R for R in _walk(P, vx, vy, dx, dy) if R["start"] == end]
     return {
         "vertices": (v,), "sense": "ccw" if s > 0 else "cw", "surface": "vertex",
-        "d": (dx, dy), "start": (vx, vy), "end": _pt(vx, vy, dx, dy, t1),
+        "d": (dx, dy), "start": (vx, vy), "end": end, "end_open": bool(nxt),
         "first": (vx, vy), "head": (vx, vy),
     }
 
@@ -351,6 +359,9 @@ def _check_pair(P, A, B, g):
     tmax = min(ends) if ends else math.inf
     if tmin > tmax:
         return None
+    for R in (A, B):
+        if R["end_open"] and tmin == _dot(R["end"], d):
+            return None  # that depth is another grasp
     palm = math.inf
     if g["finger_length"] != math.inf:
         ca = _cross(d[0], d[1], A["head"][0], A["head"][1])

@@ -247,7 +247,10 @@ def build_surfaces(X, Y, nxt, prv, visible, src_c, src_w,
     Returns arrays: head, source, sense (0 ccw, 1 cw), run length, farthest
     (palm-side) vertex, start vertex of the depth range, all-edges flag, end
     kind (0 escapes, 1 clearance 0, 2 hits a vertex, 3 crosses an edge), end
-    vertex / edge endpoints, clearance.
+    vertex / edge endpoints, clearance (end kind 4: the vertex hit begins the
+    next contact on the same line, the end depth itself is excluded), and the
+    status of every (sense, vertex): 0 hidden, 1 record, 2 absorbed into a
+    longer run, 3 dropped.
     """
     n = X.shape[0]
     cap = 2 * n
@@ -262,6 +265,7 @@ def build_surfaces(X, Y, nxt, prv, visible, src_c, src_w,
     ea = np.empty(cap, np.int64)
     eb = np.empty(cap, np.int64)
     cl = np.empty(cap, np.float64)
+    status = np.zeros(2 * n, np.int64)  # 0 hidden, 1 record, 2 absorbed, 3 dropped
     m = 0
     for sn in range(2):
         src = src_c if sn == 0 else src_w
@@ -281,6 +285,7 @@ def build_surfaces(X, Y, nxt, prv, visible, src_c, src_w,
                 ):
                     absorbed = True
             if absorbed:
+                status[sn * n + j] = 2
                 continue
             c = shc[j]
             if estart[j] == j and c != 0.0:
@@ -297,7 +302,9 @@ def build_surfaces(X, Y, nxt, prv, visible, src_c, src_w,
                 else:
                     ok = _wedge_left(X[j], Y[j], X[s], Y[s], X[j], Y[j], X[a], Y[a], X[b], Y[b])
                 if not ok:
+                    status[sn * n + j] = 3
                     continue
+            status[sn * n + j] = 1
             h[m] = j
             q[m] = s
             sense[m] = sn
@@ -320,9 +327,19 @@ def build_surfaces(X, Y, nxt, prv, visible, src_c, src_w,
                 ea[m] = she[j]
                 eb[m] = (she[j] + 1) % n
             m += 1
+    # an end that reaches vertex x where the next contact of the same line
+    # begins is open (kind 4): x follows the head on its rope and carries a
+    # record, or is part of a longer one
+    for k in range(m):
+        if ek[k] == 2:
+            x = ea[k]
+            src = src_c if sense[k] == 0 else src_w
+            stt = status[sense[k] * n + x]
+            if src[x] == h[k] and (stt == 1 or stt == 2):
+                ek[k] = 4
     return (h[:m].copy(), q[:m].copy(), sense[:m].copy(), ln[:m].copy(), far[:m].copy(),
             st[:m].copy(), edge[:m].copy(), ek[:m].copy(), ea[:m].copy(), eb[:m].copy(),
-            cl[:m].copy())
+            cl[:m].copy(), status)
 
 
 # --------------------------------------------------------------------------
@@ -408,6 +425,40 @@ def arc_wraps(X, Y, l0, l1, u0, u1):
     for i in range(k):
         out[i] = dir_cmp(X[l0[i]], Y[l0[i]], X[l1[i]], Y[l1[i]],
                          X[u0[i]], Y[u0[i]], X[u1[i]], Y[u1[i]]) >= 0
+    return out
+
+
+@njit(cache=True, inline="always")
+def _count_before(X, Y, srt, s_h, s_q, fx, fy, tx, ty, strict):
+    """Number of directions (s_h -> s_q over the sorted ``srt``) before
+    direction (t - f): strictly before if ``strict``, else before or equal."""
+    a = 0
+    b = srt.shape[0]
+    while a < b:
+        mid = (a + b) >> 1
+        k = srt[mid]
+        c = dir_cmp(X[s_h[k]], Y[s_h[k]], X[s_q[k]], Y[s_q[k]], fx, fy, tx, ty)
+        if c < 0 or (c == 0 and not strict):
+            a = mid + 1
+        else:
+            b = mid
+    return a
+
+
+@njit(cache=True)
+def arc_counts(X, Y, srt_c, srt_w, s_h, s_q, a_sense, l0, l1, u0, u1, wraps):
+    """Number of surface directions (of the opposite sense) strictly inside
+    each vertex arc: how many vertex-contact candidates it will produce."""
+    k = a_sense.shape[0]
+    out = np.zeros(k, np.int64)
+    for i in range(k):
+        srt = srt_w if a_sense[i] == 0 else srt_c
+        le_lo = _count_before(X, Y, srt, s_h, s_q, X[l0[i]], Y[l0[i]], X[l1[i]], Y[l1[i]], False)
+        lt_hi = _count_before(X, Y, srt, s_h, s_q, X[u0[i]], Y[u0[i]], X[u1[i]], Y[u1[i]], True)
+        if wraps[i]:
+            out[i] = srt.shape[0] - le_lo + lt_hi
+        else:
+            out[i] = max(lt_hi - le_lo, 0)
     return out
 
 
@@ -528,9 +579,7 @@ def _scan_chain(X, Y, nxt, v, dq, dh, first, last):
     sa = cross_xy(qx, qy, hx, hy, ox, oy, X[a], Y[a])
     steps = 0
     while True:
-        kind = 0
         if sa == 0 and dot_xy(qx, qy, hx, hy, ox, oy, X[a], Y[a]) > 0:
-            kind = 2
             if bk == 0 or _hit_before(ox, oy, qx, qy, hx, hy, 2, X[a], Y[a], X[a], Y[a],
                                       bk, X[ba], Y[ba], X[max(bb, 0)], Y[max(bb, 0)]):
                 bk = 2
@@ -557,8 +606,297 @@ def _scan_chain(X, Y, nxt, v, dq, dh, first, last):
     return bk, ba, bb
 
 
+# --------------------------------------------------------------------------
+# polar visibility envelopes of the pockets, for many rays from one vertex
+# --------------------------------------------------------------------------
+
+
 @njit(cache=True)
-def vertex_end(X, Y, nxt, prv, src_c, src_w, v, dq, dh):
+def _rel_sort(X, Y, v, ref, verts):
+    """Stable merge sort of ``verts`` by the CCW angle of v -> x measured
+    from v -> ref (exact)."""
+    m = verts.shape[0]
+    a = verts.copy()
+    b = np.empty(m, np.int64)
+    vx = X[v]
+    vy = Y[v]
+    rx = X[ref]
+    ry = Y[ref]
+    width = 1
+    while width < m:
+        lo = 0
+        while lo < m:
+            mid = min(lo + width, m)
+            hi = min(lo + 2 * width, m)
+            i = lo
+            j = mid
+            k = lo
+            while i < mid and j < hi:
+                p = a[i]
+                q = a[j]
+                if rel_cmp(vx, vy, rx, ry, vx, vy, X[p], Y[p], vx, vy, X[q], Y[q]) <= 0:
+                    b[k] = p
+                    i += 1
+                else:
+                    b[k] = q
+                    j += 1
+                k += 1
+            while i < mid:
+                b[k] = a[i]
+                i += 1
+                k += 1
+            while j < hi:
+                b[k] = a[j]
+                j += 1
+                k += 1
+            lo += 2 * width
+        a, b = b, a
+        width *= 2
+    return a
+
+
+@njit(cache=True)
+def _envelope(X, Y, nxt, v, ref, chain, grp_of, out_gv, out_seg, base):
+    """Polar envelope, seen from v, of the chain of edges chain[i] ->
+    chain[i+1]: the directions v -> (chain vertex), sorted by angle from
+    v -> ref and grouped when equal, are written to out_gv[base:], and for
+    each group the nearest edge (its start vertex) crossed by every ray just
+    after that direction, or -1, to out_seg[base:].  Returns (number of
+    groups, nearest edge before the first group).
+
+    Between two consecutive directions no ray meets a chain vertex, so the
+    edges it crosses and their order along it are fixed; the chain's edges
+    do not cross, so "nearer along the ray" is a fixed order of the edges
+    active together: an angular sweep keeps them in an indexed heap."""
+    c = chain.shape[0]
+    srt = _rel_sort(X, Y, v, ref, chain)
+    vx = X[v]
+    vy = Y[v]
+    rx = X[ref]
+    ry = Y[ref]
+    G = 0
+    for i in range(c):
+        x = srt[i]
+        if i == 0 or rel_cmp(vx, vy, rx, ry, vx, vy, X[srt[i - 1]], Y[srt[i - 1]],
+                             vx, vy, X[x], Y[x]) != 0:
+            out_gv[base + G] = x
+            G += 1
+        grp_of[x] = G - 1
+    # edges: start group, end group (CCW short way as seen from v)
+    ne = c - 1
+    e_st = np.empty(ne, np.int64)
+    e_en = np.empty(ne, np.int64)
+    e_wr = np.zeros(ne, np.bool_)
+    cnt_in = np.zeros(G + 1, np.int64)
+    cnt_out = np.zeros(G + 1, np.int64)
+    for i in range(ne):
+        a = chain[i]
+        b = chain[i + 1]
+        cr = cross_xy(vx, vy, X[a], Y[a], vx, vy, X[b], Y[b])
+        if cr == 0:
+            e_st[i] = -1
+            e_en[i] = -1
+            continue
+        if cr > 0:
+            ga = grp_of[a]
+            gb = grp_of[b]
+        else:
+            ga = grp_of[b]
+            gb = grp_of[a]
+        e_st[i] = ga
+        e_en[i] = gb
+        e_wr[i] = ga > gb
+        cnt_in[ga + 1] += 1
+        cnt_out[gb + 1] += 1
+    for g in range(G):
+        cnt_in[g + 1] += cnt_in[g]
+        cnt_out[g + 1] += cnt_out[g]
+    ins = np.empty(max(cnt_in[G], 1), np.int64)
+    outs = np.empty(max(cnt_out[G], 1), np.int64)
+    fi = cnt_in[:G].copy()
+    fo = cnt_out[:G].copy()
+    for i in range(ne):
+        if e_st[i] < 0:
+            continue
+        ins[fi[e_st[i]]] = i
+        fi[e_st[i]] += 1
+        outs[fo[e_en[i]]] = i
+        fo[e_en[i]] += 1
+    # heap of chain positions i (edge chain[i] -> chain[i+1]); comparisons use
+    # the start vertex, whose successor in nxt is the edge's other end
+    heap = np.empty(max(ne, 1), np.int64)
+    pos = np.full(max(ne, 1), -1, np.int64)
+    size = 0
+    for i in range(ne):
+        if e_st[i] >= 0 and e_wr[i]:
+            heap[size] = i
+            pos[i] = size
+            size += 1
+            _heap_up_pos(X, Y, nxt, v, chain, heap, pos, size - 1)
+    init = chain[heap[0]] if size > 0 else -1
+    for g in range(G):
+        for k in range(cnt_out[g], cnt_out[g + 1]):
+            i = outs[k]
+            p = pos[i]
+            if p < 0:
+                continue
+            size -= 1
+            pos[i] = -1
+            if p != size:
+                moved = heap[size]
+                heap[p] = moved
+                pos[moved] = p
+                _heap_up_pos(X, Y, nxt, v, chain, heap, pos, p)
+                _heap_down_pos(X, Y, nxt, v, chain, heap, pos, pos[moved], size)
+        for k in range(cnt_in[g], cnt_in[g + 1]):
+            i = ins[k]
+            if pos[i] >= 0:
+                continue
+            heap[size] = i
+            pos[i] = size
+            size += 1
+            _heap_up_pos(X, Y, nxt, v, chain, heap, pos, size - 1)
+        out_seg[base + g] = chain[heap[0]] if size > 0 else -1
+    for i in range(c):
+        grp_of[chain[i]] = -1
+    return G, init
+
+
+@njit(cache=True, inline="always")
+def _nearer_pos(X, Y, nxt, v, chain, i1, i2):
+    a1 = chain[i1]
+    b1 = chain[i1 + 1]
+    a2 = chain[i2]
+    b2 = chain[i2 + 1]
+    return _crossing_first(X[v], Y[v], X[a1], Y[a1], X[b1], Y[b1], X[a2], Y[a2], X[b2], Y[b2])
+
+
+@njit(cache=True)
+def _heap_up_pos(X, Y, nxt, v, chain, heap, pos, k):
+    while k > 0:
+        p = (k - 1) >> 1
+        if _nearer_pos(X, Y, nxt, v, chain, heap[k], heap[p]):
+            e = heap[k]
+            heap[k] = heap[p]
+            heap[p] = e
+            pos[heap[k]] = k
+            pos[heap[p]] = p
+            k = p
+        else:
+            break
+
+
+@njit(cache=True)
+def _heap_down_pos(X, Y, nxt, v, chain, heap, pos, k, size):
+    while True:
+        c = 2 * k + 1
+        if c >= size:
+            break
+        if c + 1 < size and _nearer_pos(X, Y, nxt, v, chain, heap[c + 1], heap[c]):
+            c += 1
+        if _nearer_pos(X, Y, nxt, v, chain, heap[c], heap[k]):
+            e = heap[k]
+            heap[k] = heap[c]
+            heap[c] = e
+            pos[heap[k]] = k
+            pos[heap[c]] = c
+            k = c
+        else:
+            break
+
+
+@njit(cache=True)
+def _walk_chain(nxt, first, last, n, buf):
+    k = 0
+    x = first
+    while True:
+        buf[k] = x
+        k += 1
+        if x == last or k > n:
+            break
+        x = nxt[x]
+    return k
+
+
+@njit(cache=True)
+def build_pockets(X, Y, nxt, prv, src_c, src_w, need):
+    """Polar envelopes of both pockets of every vertex v with ``need[v]``:
+    pocket 0 the chain src_c[v] .. prv[v] (closed by the ccw rope segment),
+    pocket 1 the chain nxt[v] .. src_w[v].  Directions are measured from
+    v -> prv[v].  Returns CSR arrays (ptr of length 2n + 1, group vertex,
+    nearest edge after the group) and the nearest edge before the first
+    group, per pocket."""
+    n = X.shape[0]
+    ptr = np.zeros(2 * n + 1, np.int64)
+    buf = np.empty(n + 1, np.int64)
+    total = 0
+    for v in range(n):
+        if not need[v]:
+            continue
+        for side in range(2):
+            if side == 0:
+                f, l_ = src_c[v], prv[v]
+            else:
+                f, l_ = nxt[v], src_w[v]
+            if f == l_:
+                continue
+            total += _walk_chain(nxt, f, l_, n, buf)
+    gv = np.empty(max(total, 1), np.int64)
+    seg = np.empty(max(total, 1), np.int64)
+    init = np.full(2 * n, -1, np.int64)
+    grp_of = np.full(n, -1, np.int64)
+    base = 0
+    for v in range(n):
+        for side in range(2):
+            ptr[2 * v + side] = base
+            if not need[v]:
+                continue
+            if side == 0:
+                f, l_ = src_c[v], prv[v]
+            else:
+                f, l_ = nxt[v], src_w[v]
+            if f == l_:
+                continue
+            c = _walk_chain(nxt, f, l_, n, buf)
+            G, i0 = _envelope(X, Y, nxt, v, prv[v], buf[:c].copy(), grp_of, gv, seg, base)
+            init[2 * v + side] = i0
+            base += G
+    ptr[2 * n] = base
+    return ptr, gv[:max(base, 1)].copy(), seg[:max(base, 1)].copy(), init
+
+
+@njit(cache=True)
+def _pocket_query(X, Y, v, ref, dq, dh, ptr, gv, seg, init, slot):
+    """Nearest chain edge (start vertex) crossed by the ray from v with
+    direction p_dh - p_dq, from the envelope; -2 when the direction is exactly
+    a group direction (the caller scans), -1 if none."""
+    lo = ptr[slot]
+    hi = ptr[slot + 1]
+    vx = X[v]
+    vy = Y[v]
+    rx = X[ref]
+    ry = Y[ref]
+    # number of groups with direction < query
+    a = lo
+    b = hi
+    while a < b:
+        mid = (a + b) >> 1
+        x = gv[mid]
+        if rel_cmp(vx, vy, rx, ry, vx, vy, X[x], Y[x], X[dq], Y[dq], X[dh], Y[dh]) < 0:
+            a = mid + 1
+        else:
+            b = mid
+    if a < hi:
+        x = gv[a]
+        if rel_cmp(vx, vy, rx, ry, vx, vy, X[x], Y[x], X[dq], Y[dq], X[dh], Y[dh]) == 0:
+            return -2
+    if a == lo:
+        return init[slot]
+    return seg[a - 1]
+
+
+@njit(cache=True)
+def vertex_end(X, Y, nxt, prv, src_c, src_w, v, dq, dh, ptr, gv, seg, init):
     """Where the tip of a finger touching vertex v alone, with approach
     direction p_dh - p_dq, first meets the polygon beyond v: (kind, a, b) with
     kind 0 never, 2 vertex a, 3 inside edge (a, b).
@@ -575,6 +913,9 @@ def vertex_end(X, Y, nxt, prv, src_c, src_w, v, dq, dh):
     vy = Y[v]
     c0 = rel_cmp(vx, vy, X[a], Y[a], X[dq], Y[dq], X[dh], Y[dh], vx, vy, X[s], Y[s])
     if c0 < 0:
+        e = _pocket_query(X, Y, v, a, dq, dh, ptr, gv, seg, init, 2 * v)
+        if e >= 0:
+            return 3, e, nxt[e]
         return _scan_chain(X, Y, nxt, v, dq, dh, s, a)
     if c0 == 0:
         return 2, s, -1
@@ -583,6 +924,9 @@ def vertex_end(X, Y, nxt, prv, src_c, src_w, v, dq, dh):
         return 0, -1, -1
     if c1 == 0:
         return 2, s2, -1
+    e = _pocket_query(X, Y, v, a, dq, dh, ptr, gv, seg, init, 2 * v + 1)
+    if e >= 0:
+        return 3, e, nxt[e]
     return _scan_chain(X, Y, nxt, v, dq, dh, b, s2)
 
 
@@ -630,8 +974,9 @@ _FILTER = 1e-12
 @njit(cache=True, inline="always")
 def _le_end(X, Y, y, ek, ea, eb, o, dq, dh):
     """Exact test depth(y) <= depth of the end of a finger record whose tip
-    ray starts at o with direction p_dh - p_dq.  1 true, 0 false, 2
-    undecided by the float filter (a crossing end: a degree-4 sign)."""
+    ray starts at o with direction p_dh - p_dq (``<`` for an open end, kind
+    4).  1 true, 0 false, 2 undecided by the float filter (a crossing end: a
+    degree-4 sign)."""
     if ek == 0:
         return 1
     qx = X[dq]
@@ -642,6 +987,8 @@ def _le_end(X, Y, y, ek, ea, eb, o, dq, dh):
         return 1 if dot_xy(X[y], Y[y], X[o], Y[o], qx, qy, hx, hy) >= 0 else 0
     if ek == 2:
         return 1 if dot_xy(X[y], Y[y], X[ea], Y[ea], qx, qy, hx, hy) >= 0 else 0
+    if ek == 4:
+        return 1 if dot_xy(X[y], Y[y], X[ea], Y[ea], qx, qy, hx, hy) > 0 else 0
     # crossing X of line (o, u) with edge (c, e):
     # sign dot(X - y, u) = sign(N) * sign(cross(e - c, u)),
     # N = dot(c - y, u) cross(e - c, u) + dot(e - c, u) cross(o - c, u)
@@ -692,7 +1039,7 @@ def _end_lam(PX, PY, r, ux, uy, o, ek, ea, eb, clear):
     lo = _lam(PX, PY, r, ux, uy, o)
     if ek == 1:
         return lo
-    if ek == 2:
+    if ek == 2 or ek == 4:
         return _lam(PX, PY, r, ux, uy, ea)
     if clear >= 0.0:
         return lo + clear
@@ -748,7 +1095,7 @@ def _opening_test(w, lim, scale):
 
 
 @njit(cache=True)
-def _finish(F, I, t, PX, PY, r, ux, uy, base, offb, sgn, kind, lam_lo0, lam_h0, lam_lo1,
+def _finish(F, IN, t, PX, PY, r, ux, uy, base, offb, sgn, kind, lam_lo0, lam_h0, lam_lo1,
             lam_h1, tmin, tmax, misal, min_o, max_o, mu, cgx, cgy, R):
     """Reported values of one feasible pair (floats only).  Depths and
     offsets are measured from p_r along u and its left normal; contact 0's
@@ -820,10 +1167,10 @@ def _finish(F, I, t, PX, PY, r, ux, uy, base, offb, sgn, kind, lam_lo0, lam_h0, 
 
 
 @njit(cache=True)
-def evaluate(X, Y, PX, PY, nxt, prv, src_c, src_w,
-             s_h, s_q, s_sense, s_far, s_st, s_ek, s_ea, s_eb, s_cl,
+def evaluate(X, Y, PX, PY, nxt, prv, src_c, src_w, pk_ptr, pk_gv, pk_seg, pk_init,
+             rec_status, s_h, s_q, s_sense, s_far, s_st, s_ek, s_ea, s_eb, s_cl,
              cand_s, cand_o, cand_v, min_o, max_o, flen, mu, allow_sq, allow_ex,
-             cgx, cgy, R, scale, F, I):
+             cgx, cgy, R, scale, F, IN):
     """Check exactly parallel candidate pairs against the gripper model.
 
     Candidate t pairs surface ``cand_s[t]`` with surface ``cand_o[t]``
@@ -834,11 +1181,12 @@ def evaluate(X, Y, PX, PY, nxt, prv, src_c, src_w,
     them."""
     N = cand_s.shape[0]
     m = s_h.shape[0]
+    nv = X.shape[0]
     for t in range(N):
         for c in range(N_I):
-            I[t, c] = -1
-        I[t, I_STATUS] = 0
-        I[t, I_UNC] = 0
+            IN[t, c] = -1
+        IN[t, I_STATUS] = 0
+        IN[t, I_UNC] = 0
         si = cand_s[t]
         oj = cand_o[t]
         isv = cand_v[t]
@@ -850,31 +1198,35 @@ def evaluate(X, Y, PX, PY, nxt, prv, src_c, src_w,
             hs = s_h[si]
             qs = s_q[si]
             if s_sense[si] == 0:
-                h0, f0, st0, k0, a0, b0, c0 = hs, s_far[si], s_st[si], s_ek[si], s_ea[si], s_eb[si], s_cl[si]
+                h0, f0, st0 = hs, s_far[si], s_st[si]
+                k0, a0, b0, c0 = s_ek[si], s_ea[si], s_eb[si], s_cl[si]
                 h1, f1, st1, k1, a1, b1, c1 = v, v, v, -1, -1, -1, -1.0
                 rec0 = si
                 rec1 = m + v
             else:
                 h0, f0, st0, k0, a0, b0, c0 = v, v, v, -1, -1, -1, -1.0
-                h1, f1, st1, k1, a1, b1, c1 = hs, s_far[si], s_st[si], s_ek[si], s_ea[si], s_eb[si], s_cl[si]
+                h1, f1, st1 = hs, s_far[si], s_st[si]
+                k1, a1, b1, c1 = s_ek[si], s_ea[si], s_eb[si], s_cl[si]
                 rec0 = m + v
                 rec1 = si
             d0q, d0h, d1q, d1h = qs, hs, qs, hs
         else:
             sj = oj
-            h0, f0, st0, k0, a0, b0, c0 = s_h[si], s_far[si], s_st[si], s_ek[si], s_ea[si], s_eb[si], s_cl[si]
-            h1, f1, st1, k1, a1, b1, c1 = s_h[sj], s_far[sj], s_st[sj], s_ek[sj], s_ea[sj], s_eb[sj], s_cl[sj]
+            h0, f0, st0 = s_h[si], s_far[si], s_st[si]
+            k0, a0, b0, c0 = s_ek[si], s_ea[si], s_eb[si], s_cl[si]
+            h1, f1, st1 = s_h[sj], s_far[sj], s_st[sj]
+            k1, a1, b1, c1 = s_ek[sj], s_ea[sj], s_eb[sj], s_cl[sj]
             d0q, d0h, d1q, d1h = s_q[si], s_h[si], s_q[sj], s_h[sj]
             rec0 = si
             rec1 = sj
-        I[t, I_REC0] = rec0
-        I[t, I_REC1] = rec1
+        IN[t, I_REC0] = rec0
+        IN[t, I_REC1] = rec1
         # kind: side of contact 1's line relative to contact 0's (exact)
         o = cross_xy(X[d0q], Y[d0q], X[d0h], Y[d0h], X[h0], Y[h0], X[h1], Y[h1])
         if o == 0:
             continue
         kind = 0 if o > 0 else 1
-        I[t, I_KIND] = kind
+        IN[t, I_KIND] = kind
         if (kind == 0 and not allow_sq) or (kind == 1 and not allow_ex):
             continue
         # float frame: the longer of the two direction vectors
@@ -922,10 +1274,18 @@ def evaluate(X, Y, PX, PY, nxt, prv, src_c, src_w,
             if e2 == 2:
                 unc |= 8
         if isv:
-            vk, va, vb = vertex_end(X, Y, nxt, prv, src_c, src_w, v, d0q, d0h)
-            I[t, I_VEK] = vk
-            I[t, I_VEA] = va
-            I[t, I_VEB] = vb
+            vk, va, vb = vertex_end(X, Y, nxt, prv, src_c, src_w, v, d0q, d0h,
+                                    pk_ptr, pk_gv, pk_seg, pk_init)
+            if vk == 2:
+                # open if the vertex hit begins the next contact on this line
+                sv = 1 - s_sense[si]
+                srcv = src_c if sv == 0 else src_w
+                stt = rec_status[sv * nv + va]
+                if srcv[va] == v and (stt == 1 or stt == 2):
+                    vk = 4
+            IN[t, I_VEK] = vk
+            IN[t, I_VEA] = va
+            IN[t, I_VEB] = vb
             if k1 < 0:
                 k1, a1, b1 = vk, va, vb
                 e1 = _le_end(X, Y, st0, k1, a1, b1, h1, d1q, d1h)
@@ -955,9 +1315,9 @@ def evaluate(X, Y, PX, PY, nxt, prv, src_c, src_w,
                 unc |= 16
             if palm < tmax:
                 tmax = palm
-        I[t, I_STATUS] = 2 if unc else 1
-        I[t, I_UNC] = unc
-        _finish(F, I, t, PX, PY, r, ux, uy, 0.0, offb, 1.0 if kind == 0 else -1.0, kind,
+        IN[t, I_STATUS] = 2 if unc else 1
+        IN[t, I_UNC] = unc
+        _finish(F, IN, t, PX, PY, r, ux, uy, 0.0, offb, 1.0 if kind == 0 else -1.0, kind,
                 _lam(PX, PY, r, ux, uy, f0), _lam(PX, PY, r, ux, uy, h0),
                 _lam(PX, PY, r, ux, uy, f1), _lam(PX, PY, r, ux, uy, h1),
                 tmin, tmax, 0.0, min_o, max_o, mu, cgx, cgy, R)
@@ -966,7 +1326,7 @@ def evaluate(X, Y, PX, PY, nxt, prv, src_c, src_w,
 @njit(cache=True)
 def evaluate_tol(PX, PY, s_h, s_q, s_far, s_st, s_ek, s_ea, s_eb, s_cl, s_pt,
                  cand_a, cand_b, min_o, max_o, flen, mu, allow_sq, allow_ex,
-                 cgx, cgy, R, F, I):
+                 cgx, cgy, R, F, IN):
     """Nearly parallel pairs (``angle_tol > 0``): ccw surface ``cand_a[t]``
     and cw surface ``cand_b[t]`` whose directions differ.  Approximate, in
     floats: the frame is the bisector of the two directions, each finger line
@@ -974,13 +1334,13 @@ def evaluate_tol(PX, PY, s_h, s_q, s_far, s_st, s_ek, s_ea, s_eb, s_cl, s_pt,
     N = cand_a.shape[0]
     for t in range(N):
         for c in range(N_I):
-            I[t, c] = -1
-        I[t, I_STATUS] = 0
-        I[t, I_UNC] = 0
+            IN[t, c] = -1
+        IN[t, I_STATUS] = 0
+        IN[t, I_UNC] = 0
         A = cand_a[t]
         B = cand_b[t]
-        I[t, I_REC0] = A
-        I[t, I_REC1] = B
+        IN[t, I_REC0] = A
+        IN[t, I_REC1] = B
         ax = PX[s_h[A]] - PX[s_q[A]]
         ay = PY[s_h[A]] - PY[s_q[A]]
         la = np.sqrt(ax * ax + ay * ay)
@@ -1004,7 +1364,7 @@ def evaluate_tol(PX, PY, s_h, s_q, s_far, s_st, s_ek, s_ea, s_eb, s_cl, s_pt,
         if d == 0.0:
             continue
         kind = 0 if d > 0 else 1
-        I[t, I_KIND] = kind
+        IN[t, I_KIND] = kind
         if (kind == 0 and not allow_sq) or (kind == 1 and not allow_ex):
             continue
         width = abs(d)
@@ -1028,8 +1388,8 @@ def evaluate_tol(PX, PY, s_h, s_q, s_far, s_st, s_ek, s_ea, s_eb, s_cl, s_pt,
                 continue
             if palm < tmax:
                 tmax = palm
-        I[t, I_STATUS] = 1
-        _finish(F, I, t, PX, PY, r, ux, uy, offa, d, 1.0 if kind == 0 else -1.0, kind,
+        IN[t, I_STATUS] = 1
+        _finish(F, IN, t, PX, PY, r, ux, uy, offa, d, 1.0 if kind == 0 else -1.0, kind,
                 _lam(PX, PY, r, ux, uy, s_far[A]), _lam(PX, PY, r, ux, uy, s_h[A]),
                 _lam(PX, PY, r, ux, uy, s_far[B]), _lam(PX, PY, r, ux, uy, s_h[B]),
                 tmin, tmax, misal, min_o, max_o, mu, cgx, cgy, R)

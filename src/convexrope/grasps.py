@@ -1,4 +1,244 @@
-"""DOCSTRING PLACEHOLDER"""
+"""Parallel-jaw grasps of a polygon from its convex ropes.
+
+Peshkin and Sanderson (Sec. I) plan a grasp in three steps: (1) generate only
+the surfaces a single straight finger can reach -- the rope segments
+``(j, source_j)`` of Sec. III, which :func:`convexrope.ropes` computes; (2) pair
+them so that the geometric requirements hold; (3) choose among the pairs "on
+the basis of stability or other goals".  The paper does (1), explains how (2)
+follows ("a surface (j, source_j) is matched with a parallel surface from the
+opposite class ... surfaces are parallel if their rays (j, source_j) are
+parallel"), and leaves (3) open.  This module does (2) and (3).
+
+Units and conventions
+---------------------
+Lengths are in the polygon's own units, angles in radians.  Vertex indices are
+the caller's numbering (edge ``k`` joins vertex ``k`` and ``(k + 1) % n``).
+CCW and CW are geometric (x to the right, y up), whatever the input order.
+
+The gripper model
+-----------------
+A :class:`Gripper` has two straight, infinitely thin, parallel fingers of
+equal length ``finger_length``, joined at their bases by the *palm*, a
+segment perpendicular to them.  A grasp is approached by translating the
+gripper from infinity along the *approach* direction ``u`` (unit, from the
+palm toward the part), with the jaws already set to the grasp opening: each
+finger slides along its own line (the paper's reachability test, Sec. III),
+and the palm sweeps the strip between the two finger lines.
+
+* A finger is the half-line that ends at its tip; its tip depth is ``T``.
+  It must not enter the part's interior (it may touch the boundary), and it
+  must touch the part from one side only: the part lies locally on the same
+  side of the finger line at every point the finger touches (matter
+  distribution, Sec. I).  The tip may rest on the part (the paper's "marginal
+  collision"): a tip depth at which the tip touches an obstruction is
+  allowed.
+* The two fingertips are level: both at depth ``T``.
+* ``min_opening <= width <= max_opening`` (inclusive), ``width > 0``.
+* With a finite ``finger_length`` L, no point of the part in the closed
+  strip between the finger lines may lie more than L toward the palm from
+  the tips (the palm would hit it on the way in).
+* Not modelled: finger thickness, the jaws opening or closing during the
+  approach, the gripper body beyond the palm segment.
+
+Contacts
+--------
+What one finger touches is a :class:`Contact`; its ``sense`` is the paper's
+class: ``'ccw'`` when the part lies on the *left* of the approach direction
+(the rope segment ``(j, ccw_source[j])``), ``'cw'`` when on the right.  Its
+``surface`` is
+
+``'edge'``
+    one straight piece of boundary (a collinear run of edges is merged: the
+    contact lists all its vertices);
+``'virtual'``
+    several separate pieces on one line (Fig. 1): the finger bridges gaps;
+``'vertex'``
+    a single vertex.
+
+Surface contacts (``'edge'``, ``'virtual'``) are the rope segments: for
+each visible vertex ``j`` and sense, the ray from ``j`` through its source
+bounds ``j``'s free arc, so a finger along it reaches ``j`` from infinity
+(Sec. III).  The contact is the whole collinear run of the rope beyond the
+source, and the tip may go past ``j`` by its shadow clearance (Fig. 7); see
+:class:`Surfaces`.  Where the paper is silent or too permissive:
+
+* a rope segment whose ray runs on along an edge at ``j`` is part of a
+  longer run and is merged into it;
+* a rope segment can touch ``source_j`` from one side and ``j`` from the
+  other (a finger threading a slot diagonally, when ``j``'s free arc is
+  narrower than pi); it violates the matter distribution requirement and is
+  dropped (only ``j`` can be on the wrong side);
+* the paper pairs surfaces only.  We add single-vertex contacts: a finger
+  touching a strictly convex visible vertex ``v`` alone, locally supporting
+  the part there, with its palm side inside ``v``'s free arc.  Their
+  directions form an open arc per vertex and sense, so they are only
+  generated for the direction of a partner surface (surface--vertex grasps;
+  a triangle has nothing else).  Vertex--vertex pairs form a continuum of
+  directions and are not generated.
+
+A contact can be made for tip depths from where its deepest piece begins
+(the head ``j`` for a virtual surface or a vertex, the start of the last
+edge run for an edge) up to the first point of the part ahead of the tip.
+When that point begins another contact on the same line (the finger then
+touches more), the end depth belongs to that contact and is excluded;
+otherwise (the tip meets an obstruction) it is included.
+
+Pairing
+-------
+A grasp pairs one ``'ccw'`` and one ``'cw'`` contact whose approach
+directions are *exactly* equal (parallel, not anti-parallel: reachable from
+the same side).  Surface directions are sorted with an exact comparator
+(half-plane, then the sign of a cross product) and grouped, so the pairs are
+enumerated without testing all pairs.  Vertex contacts are found by an
+angular sweep of the surface directions against the vertices' arcs.  The
+*kind* follows from which side of the ``'ccw'`` finger the ``'cw'`` finger
+lies on: on its left (the part between the jaws) a ``'squeeze'``, on its
+right (the jaws inside a pocket, pushing outward) an ``'expansion'``.  With
+``angle_tol > 0`` nearly parallel surfaces are paired too (see below).
+
+Frame, depth and pose
+---------------------
+``approach``
+    ``u``, unit, from the palm toward the part, along the fingers.
+``closing``
+    Unit normal to ``u`` pointing from finger 0's line to finger 1's line.
+    ``contacts[0]`` is always the ``'ccw'`` contact, so ``closing`` is the
+    left normal of ``u`` for a squeeze and the right normal for an
+    expansion.  Finger 0 pushes the part along ``closing`` for a squeeze,
+    against it for an expansion.
+``width``
+    Distance between the two finger lines.
+``depth``
+    ``(t_min, t_max)``: the feasible tip depths.  A depth ``t`` is the
+    position of the fingertips along ``u``, measured from the first point of
+    the part the fingers touch (the shallowest point of either contact), so
+    ``t_min >= 0``; ``t_max`` may be ``inf``.  ``t_max`` is the nearest of
+    the obstructions ahead of the two tips and, with a finite finger, the
+    palm limit.
+``pose_depth``
+    The depth of the reported pose: the shallowest depth at which both
+    contacts are complete (both heads reached), clamped into ``depth``.
+``pose``
+    ``(x, y, theta, width)``: ``(x, y)`` is the tool centre point, midway
+    between the two fingertips at ``pose_depth``; ``theta = atan2(u_y,
+    u_x)``; the fingertips are ``(x, y) -+ width/2 * closing``
+    (:meth:`Grasp.fingertips`).
+``center``
+    The grasp centre: midway between the finger lines, and along ``u`` in
+    the middle of the overlap of the two contact regions at the pose (of the
+    gap between them if they do not overlap) -- where the squeeze acts.
+
+Stability measures and score
+----------------------------
+All measured at the pose.  Each contact's *region* is the part of its finger
+line in contact: from its first contact point to ``min(pose_depth, head)``.
+
+``overlap``
+    Length, along ``u``, of the overlap of the two regions; negative: minus
+    the gap between them.
+``force_closure``
+    Two-finger force closure with Coulomb friction ``mu`` (Nguyen's
+    criterion: some segment joining the two regions lies inside both
+    friction cones): ``atan(gap / width) + misalignment / 2 < atan(mu)``,
+    with ``gap = max(0, -overlap)``; for exactly parallel contacts, ``mu > 0``
+    and ``gap < mu * width``.
+``centroid_offset``
+    Distance from the part's area centroid to ``center`` (a smaller lever
+    arm for gravity and inertial loads).
+``width_margin``
+    Stroke left to make contact: ``max_opening - width`` for a squeeze (the
+    jaws must open wider than the part before closing), ``width -
+    min_opening`` for an expansion (they must close tighter before opening);
+    may be ``inf``.
+``misalignment``
+    Angle between the two contacts' directions: 0 for exact pairs.
+``score``
+    A ranking in [0, 1]; every force-closure grasp ranks above every other::
+
+        score = 0.5 * force_closure + 0.5 * cos(misalignment) * (q_c + q_o + q_m + q_d) / 4
+        q_c = max(0, 1 - centroid_offset / R)   # R: largest distance centroid-vertex
+        q_o = max(0, overlap) / (max(0, overlap) + width)
+        q_m = width_margin / (width_margin + width)      (1 if inf)
+        q_d = slack / (slack + width), slack = t_max - t_min  (1 if inf)
+
+    Grasps are sorted by decreasing score, then squeeze before expansion,
+    then by their contacts (deterministic).
+
+Exactness
+---------
+Every decision with ``angle_tol = 0`` is exact: parallelism and direction
+order, the kind, which pocket a vertex contact's tip ray enters and what it
+hits, the one-sidedness of contacts, and the comparisons of depths, of the
+width with the openings and of the palm with the finger length.  Depth and
+width comparisons are made in floats with a static error filter; the few
+candidates it cannot decide are decided again with ``fractions.Fraction`` on
+the input coordinates.  Floats are only used for reported values.  With
+``angle_tol > 0``, the additional nearly parallel pairs are evaluated in
+floats in the frame of the bisector of the two directions (each finger line
+represented by the mean offset of its run's end vertices): an approximation
+of a finger that complies to the small angle.
+
+Complexity
+----------
+With ``m <= 2n`` surfaces, ``a`` vertex arcs and ``k`` candidate pairs:
+O(n) for the surfaces (given the ropes), O(m log m) to sort directions,
+O((m + a) log(m + a)) for the vertex sweep, plus O(k) pair evaluations;
+surface pairs are exactly the grasp candidates with equal directions (no
+all-pairs test), vertex candidates are the (surface, vertex) pairs whose
+direction lies in the vertex's arc.  A vertex contact's tip ray is answered
+in O(log c) from a polar envelope of its pocket (c edges), built once per
+polygon in O(c log c).  A finite ``finger_length`` adds an O(n) palm scan
+per feasible candidate.  ``top=K`` keeps at most K grasps plus one chunk of
+candidates in memory; :func:`iter_grasps` streams them.
+
+Examples
+--------
+A rectangle gives exactly its two pairs of opposite sides, each approached
+from both ends:
+
+>>> from convexrope.grasps import grasps, Gripper
+>>> G = grasps([(0, 0), (4, 0), (4, 2), (0, 2)])
+>>> for g in G:
+...     print(g.kind, [c.vertices for c in g.contacts], g.approach, g.width)
+squeeze [(0, 1), (3, 2)] (1.0, 0.0) 2.0
+squeeze [(2, 3), (1, 0)] (-1.0, 0.0) 2.0
+squeeze [(3, 0), (2, 1)] (0.0, -1.0) 4.0
+squeeze [(1, 2), (0, 3)] (0.0, 1.0) 4.0
+>>> sorted({tuple(sorted(tuple(sorted(c.vertices)) for c in g.contacts)) for g in G})
+[((0, 1), (2, 3)), ((0, 3), (1, 2))]
+>>> g = G[0]
+>>> g.pose, g.depth, g.pose_depth, g.overlap, g.force_closure, round(g.score, 4)
+((4.0, 1.0, 0.0, 2.0), (0.0, inf), 4.0, 4.0, True, 0.9583)
+>>> G.to_dicts()[0]["depth"], G.to_dicts()[0]["contacts"][1]["sense"]
+([0.0, 'inf'], 'cw')
+
+A jaw opening of at most 3 keeps the narrow pair only:
+
+>>> [g.width for g in grasps([(0, 0), (4, 0), (4, 2), (0, 2)], Gripper(max_opening=3))]
+[2.0, 2.0]
+
+Fig. 1: two virtual surfaces, each touching two vertices not joined by an
+edge:
+
+>>> G = grasps([(0, 0), (2, 1), (4, 0), (4, 4), (2, 3), (0, 4)])
+>>> [[c.vertices for c in g.contacts] for g in G
+...  if [c.surface for c in g.contacts] == ["virtual", "virtual"]]
+[[(0, 2), (5, 3)], [(3, 5), (2, 0)]]
+
+A triangle has no parallel sides: every grasp is an edge against the
+opposite vertex:
+
+>>> T = grasps([(0, 0), (4, 0), (0, 3)])
+>>> len(T), {tuple(sorted(c.surface for c in g.contacts)) for g in T}
+(6, {('edge', 'vertex')})
+
+A U-shaped part: the jaws inside the slot, approached from above, opening
+against the inner walls:
+
+>>> U = [(0, 0), (6, 0), (6, 5), (4, 5), (4, 1), (2, 1), (2, 5), (0, 5)]
+>>> [(g.width, g.approach, g.depth) for g in grasps(U, kinds="expansion")]
+[(2.0, (0.0, -1.0), (0.0, 4.0))]
+"""
 
 from __future__ import annotations
 
@@ -164,7 +404,7 @@ class _Context:
         self.src_w = np.ascontiguousarray(r.cw_source, dtype=np.int64)
         cs, ws = r.ccw_shadow, r.cw_shadow
         (self.s_h, self.s_q, self.s_sense, self.s_len, self.s_far, self.s_st, self.s_edge,
-         self.s_ek, self.s_ea, self.s_eb, self.s_cl) = GK.build_surfaces(
+         self.s_ek, self.s_ea, self.s_eb, self.s_cl, self.rec_status) = GK.build_surfaces(
             self.X, self.Y, self.nxt, self.prv, vis, self.src_c, self.src_w,
             np.ascontiguousarray(cs.vertex, dtype=np.int64),
             np.ascontiguousarray(cs.edge, dtype=np.int64),
@@ -198,6 +438,7 @@ class _Context:
         )
         self.a_wraps = GK.arc_wraps(X, Y, self.a_l0, self.a_l1, self.a_u0, self.a_u1)
         self._events = None
+        self._pockets = None
         # part centroid and radius (floats)
         x0, y0 = self.PX[0], self.PY[0]
         xs, ys = self.PX - x0, self.PY - y0
@@ -228,6 +469,41 @@ class _Context:
             self._events = (order, ty, ids)
         return self._events
 
+    def pockets(self):
+        """Polar envelopes of the pockets of the vertices whose contact arcs
+        receive many tip rays compared with the pockets' lengths (the others
+        are scanned edge by edge).  Their total size is capped at
+        ``_POCKET_BUDGET(n)`` entries: pockets can sum to O(n^2) (Fig. 10)."""
+        if self._pockets is None:
+            need = np.zeros(self.n, np.bool_)
+            na = self.a_v.shape[0]
+            if na:
+                srt = self.s_order
+                srt_c = np.ascontiguousarray(srt[self.s_sense[srt] == 0])
+                srt_w = np.ascontiguousarray(srt[self.s_sense[srt] == 1])
+                cnt = GK.arc_counts(self.X, self.Y, srt_c, srt_w, self.s_h, self.s_q,
+                                    self.a_sense, self.a_l0, self.a_l1, self.a_u0, self.a_u1,
+                                    self.a_wraps)
+                q = np.zeros(self.n, np.int64)
+                np.add.at(q, self.a_v, cnt)
+                # pocket lengths from CCW positions
+                n = self.n
+                pos = np.empty(n, np.int64)
+                walk = np.arange(n) if self.ropes.input_ccw else (-np.arange(n)) % n
+                pos[walk] = np.arange(n)
+                v = np.unique(self.a_v)
+                c = ((pos[self.prv[v]] - pos[self.src_c[v]]) % n
+                     + (pos[self.src_w[v]] - pos[self.nxt[v]]) % n + 2)
+                qv = q[v]
+                worth = (c > 16) & (qv > 2 * np.log2(c + 2))
+                v, c, qv = v[worth], c[worth], qv[worth]
+                order = np.argsort(-(qv * c), kind="stable")
+                keep = np.cumsum(c[order]) <= _pocket_budget(n)
+                need[v[order[keep]]] = True
+            self._pockets = GK.build_pockets(self.X, self.Y, self.nxt, self.prv, self.src_c,
+                                             self.src_w, need)
+        return self._pockets
+
     # -- record helpers ---------------------------------------------------
     def chain(self, k: int) -> tuple[int, ...]:
         """Vertices of surface record k, from the palm side to the head."""
@@ -239,6 +515,11 @@ class _Context:
             x = int(src[x])
             out.append(x)
         return tuple(out[::-1])
+
+
+def _pocket_budget(n: int) -> int:
+    """Largest total size of the pocket envelopes kept for one polygon."""
+    return 16 * n + 4_000_000
 
 
 _CONTEXTS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
@@ -302,6 +583,10 @@ class Surfaces:
         else): from where its deepest piece begins (the head for a virtual
         surface, the start of the last edge run otherwise) to
         ``length + clearance``.
+    open_end : (m,) bool
+        Whether ``depth[:, 1]`` itself is excluded: there the tip reaches a
+        vertex where the next contact on the same finger line begins (the
+        finger then makes that contact instead).
     """
 
     def __init__(self, ctx: _Context):
@@ -316,17 +601,18 @@ class Surfaces:
         P = np.asarray(ctx.ropes.vertices, dtype=float)
         d = P[ctx.s_h] - P[ctx.s_q]
         d /= np.hypot(d[:, 0], d[:, 1])[:, None]
-        self.approach = d
         left = np.stack([-d[:, 1], d[:, 0]], axis=1)
-        self.normal = np.where((ctx.s_sense == 0)[:, None], left, -left)
+        self.normal = np.where((ctx.s_sense == 0)[:, None], left, -left) + 0.0
+        self.approach = d + 0.0
         far = P[ctx.s_far]
         head = P[ctx.s_h]
         self.length = np.einsum("ij,ij->i", head - far, d)
         start = np.einsum("ij,ij->i", P[ctx.s_st] - far, d)
         self.clearance = ctx.s_cl.copy()
         self.depth = np.stack([start, self.length + self.clearance], axis=1)
+        self.open_end = ctx.s_ek == 4
         for a in (self.sense, self.head, self.source, self.surface, self.approach,
-                  self.normal, self.length, self.clearance, self.depth):
+                  self.normal, self.length, self.clearance, self.depth, self.open_end):
             a.setflags(write=False)
 
     def __len__(self) -> int:
@@ -360,6 +646,7 @@ class Surfaces:
                 "length": float(self.length[k]),
                 "clearance": _json_float(self.clearance[k]),
                 "depth": [_json_float(self.depth[k, 0]), _json_float(self.depth[k, 1])],
+                "open_end": bool(self.open_end[k]),
             })
         return out
 
@@ -372,7 +659,8 @@ def surfaces(ropes: Ropes) -> Surfaces:
     >>> import convexrope
     >>> s = convexrope.surfaces(convexrope.ropes([(0, 0), (4, 0), (4, 2), (0, 2)]))
     >>> [(str(a), int(h), int(q)) for a, h, q in zip(s.sense, s.head, s.source)]
-    [('ccw', 0, 3), ('ccw', 1, 0), ('ccw', 2, 1), ('ccw', 3, 2), ('cw', 0, 1), ('cw', 1, 2), ('cw', 2, 3), ('cw', 3, 0)]
+    [('ccw', 0, 3), ('ccw', 1, 0), ('ccw', 2, 1), ('ccw', 3, 2),
+     ('cw', 0, 1), ('cw', 1, 2), ('cw', 2, 3), ('cw', 3, 0)]
     """
     if not isinstance(ropes, Ropes):
         raise TypeError(f"surfaces() takes a Ropes object (convexrope.ropes(...)), got "
@@ -546,13 +834,13 @@ class Grasps(Sequence):
         ``top`` cut the list.
     """
 
-    def __init__(self, ctx: _Context, gripper: Gripper, F: np.ndarray, I: np.ndarray,
+    def __init__(self, ctx: _Context, gripper: Gripper, F: np.ndarray, IN: np.ndarray,
                  total: int, angle_tol: float, kinds: tuple):
         self._ctx = ctx
         self.ropes = ctx.ropes
         self.gripper = gripper
         self._F = F
-        self._I = I
+        self._I = IN
         self.total = int(total)
         self.angle_tol = angle_tol
         self.kinds = kinds
@@ -591,7 +879,7 @@ class Grasps(Sequence):
         return _to_array(self._ctx, self._F, self._I)
 
 
-def _record(ctx: _Context, rec: int, partner: int):
+def _record(ctx: _Context, rec: int):
     """(vertices, surface type) of a record id."""
     if rec < ctx.m:
         return ctx.chain(rec), ("edge" if ctx.s_edge[rec] else "virtual")
@@ -599,10 +887,11 @@ def _record(ctx: _Context, rec: int, partner: int):
 
 
 def _make_grasp(ctx: _Context, f: np.ndarray, i: np.ndarray) -> Grasp:
+    f = f + 0.0  # no negative zeros in reported values
     P = ctx.ropes.vertices
     cons = []
     for z, (rc, col) in enumerate(((i[GK.I_REC0], GK.F_R0), (i[GK.I_REC1], GK.F_R1))):
-        vs, typ = _record(ctx, int(rc), 0)
+        vs, typ = _record(ctx, int(rc))
         cons.append(Contact(
             vertices=vs,
             points=tuple((float(P[v, 0]), float(P[v, 1])) for v in vs),
@@ -630,12 +919,12 @@ def _make_grasp(ctx: _Context, f: np.ndarray, i: np.ndarray) -> Grasp:
     )
 
 
-def _to_array(ctx: _Context, F: np.ndarray, I: np.ndarray) -> np.ndarray:
+def _to_array(ctx: _Context, F: np.ndarray, IN: np.ndarray) -> np.ndarray:
     k = F.shape[0]
     a = np.zeros(k, dtype=_ARRAY_DTYPE)
-    a["kind"] = np.array(KINDS, dtype="<U9")[I[:, GK.I_KIND]] if k else a["kind"]
+    a["kind"] = np.array(KINDS, dtype="<U9")[IN[:, GK.I_KIND]] if k else a["kind"]
     m = ctx.m
-    for z, rc in ((0, I[:, GK.I_REC0]), (1, I[:, GK.I_REC1])):
+    for z, rc in ((0, IN[:, GK.I_REC0]), (1, IN[:, GK.I_REC1])):
         isv = rc >= m
         sidx = np.where(isv, 0, rc)
         if m:
@@ -663,6 +952,8 @@ def _to_array(ctx: _Context, F: np.ndarray, I: np.ndarray) -> np.ndarray:
     a["width_margin"] = F[:, GK.F_MARGIN]
     a["misalignment"] = F[:, GK.F_MISAL]
     a["score"] = F[:, GK.F_SCORE]
+    for name in ("approach", "closing", "center", "pose"):
+        a[name] += 0.0
     return a
 
 
@@ -777,9 +1068,10 @@ def _exact_le_end(ctx, y, ek, ea, eb, o, dq, dh) -> bool:
     hx, hy = _frac_pt(ctx, dh)
     ux, uy = hx - qx, hy - qy
     yx, yy = _frac_pt(ctx, y)
-    if ek in (1, 2):
+    if ek in (1, 2, 4):
         zx, zy = _frac_pt(ctx, o if ek == 1 else ea)
-        return (zx - yx) * ux + (zy - yy) * uy >= 0
+        d = (zx - yx) * ux + (zy - yy) * uy
+        return d > 0 if ek == 4 else d >= 0
     cx, cy = _frac_pt(ctx, ea)
     ex, ey = _frac_pt(ctx, eb)
     ox, oy = _frac_pt(ctx, o)
@@ -825,23 +1117,28 @@ def _exact_palm(ctx, dq, dh, h0, h1, st0, st1, flen) -> bool:
     return diff <= 0 or diff * diff <= L * L * (ux * ux + uy * uy)
 
 
-def _resolve(ctx: _Context, gripper: Gripper, cs, co, cv, I) -> None:
-    """Decide the candidates the float filter left open, with Fractions."""
-    m = ctx.m
-    for t in np.flatnonzero(I[:, GK.I_STATUS] == 2):
-        unc = int(I[t, GK.I_UNC])
+def _rec_tuple(ctx: _Context, rid: int, row: np.ndarray, qs: int, hs: int):
+    """(head, dir_from, dir_to, start vertex, end kind, end a, end b) of a
+    record id; a vertex contact takes the direction of its surface (qs, hs)
+    and the end the kernel shot for it (stored in ``row``)."""
+    if rid < ctx.m:
+        return (int(ctx.s_h[rid]), int(ctx.s_q[rid]), int(ctx.s_h[rid]), int(ctx.s_st[rid]),
+                int(ctx.s_ek[rid]), int(ctx.s_ea[rid]), int(ctx.s_eb[rid]))
+    v = rid - ctx.m
+    return (v, qs, hs, v, int(row[GK.I_VEK]), int(row[GK.I_VEA]), int(row[GK.I_VEB]))
+
+
+def _resolve(ctx: _Context, gripper: Gripper, cs, co, cv, IN) -> None:
+    """Decide, with Fractions, the tests the float filter left open (bits of
+    ``I_UNC``): 1/2 the openings, 4/8 the overlap of the depth ranges, 16
+    the palm."""
+    for t in np.flatnonzero(IN[:, GK.I_STATUS] == 2):
+        row = IN[t]
+        unc = int(row[GK.I_UNC])
         si = int(cs[t])
         hs, qs = int(ctx.s_h[si]), int(ctx.s_q[si])
-
-        def rec(rid):
-            if rid < m:
-                return (int(ctx.s_h[rid]), int(ctx.s_q[rid]), int(ctx.s_st[rid]),
-                        int(ctx.s_ek[rid]), int(ctx.s_ea[rid]), int(ctx.s_eb[rid]))
-            v = rid - m
-            return (v, None, v, int(I[t, GK.I_VEK]), int(I[t, GK.I_VEA]), int(I[t, GK.I_VEB]))
-
-        r0 = rec(int(I[t, GK.I_REC0]))
-        r1 = rec(int(I[t, GK.I_REC1]))
+        r0 = _rec_tuple(ctx, int(row[GK.I_REC0]), row, qs, hs)
+        r1 = _rec_tuple(ctx, int(row[GK.I_REC1]), row, qs, hs)
         ok = True
         if unc & 3:
             qx, qy = _frac_pt(ctx, qs)
@@ -855,27 +1152,19 @@ def _resolve(ctx: _Context, gripper: Gripper, cs, co, cv, I) -> None:
                 ok = False
             if unc & 2 and w2 > Fraction(gripper.max_opening) ** 2:
                 ok = False
-
-        def direction(r):
-            if r[1] is None:
-                return qs, hs
-            return r[1], r[0]
-
         if ok and unc & 4:
-            dq, dh = direction(r1)
-            ok = _exact_le_end(ctx, r0[2], r1[3], r1[4], r1[5], r1[0], dq, dh)
+            ok = _exact_le_end(ctx, r0[3], r1[4], r1[5], r1[6], r1[0], r1[1], r1[2])
         if ok and unc & 8:
-            dq, dh = direction(r0)
-            ok = _exact_le_end(ctx, r1[2], r0[3], r0[4], r0[5], r0[0], dq, dh)
+            ok = _exact_le_end(ctx, r1[3], r0[4], r0[5], r0[6], r0[0], r0[1], r0[2])
         if ok and unc & 16:
-            ok = _exact_palm(ctx, qs, hs, r0[0], r1[0], r0[2], r1[2], gripper.finger_length)
-        I[t, GK.I_STATUS] = 1 if ok else 0
+            ok = _exact_palm(ctx, qs, hs, r0[0], r1[0], r0[3], r1[3], gripper.finger_length)
+        row[GK.I_STATUS] = 1 if ok else 0
 
 
 def _evaluate(ctx: _Context, gripper: Gripper, kinds: tuple, mode, a, b):
     N = a.shape[0]
-    F = np.zeros((N, GK.N_F))
-    I = np.zeros((N, GK.N_I), np.int64)
+    F = np.empty((N, GK.N_F))
+    IN = np.empty((N, GK.N_I), np.int64)
     sq = "squeeze" in kinds
     ex = "expansion" in kinds
     g = gripper
@@ -884,37 +1173,74 @@ def _evaluate(ctx: _Context, gripper: Gripper, kinds: tuple, mode, a, b):
         GK.evaluate_tol(ctx.PX, ctx.PY, ctx.s_h, ctx.s_q, ctx.s_far, ctx.s_st, ctx.s_ek,
                         ctx.s_ea, ctx.s_eb, ctx.s_cl, ctx.s_pt, a, b, g.min_opening,
                         g.max_opening, g.finger_length, g.mu, sq, ex, cg[0], cg[1],
-                        ctx.radius, F, I)
+                        ctx.radius, F, IN)
     else:
         isv = np.full(N, mode == "sv")
         GK.evaluate(ctx.X, ctx.Y, ctx.PX, ctx.PY, ctx.nxt, ctx.prv, ctx.src_c, ctx.src_w,
+                    *ctx.pockets(), ctx.rec_status,
                     ctx.s_h, ctx.s_q, ctx.s_sense, ctx.s_far, ctx.s_st, ctx.s_ek, ctx.s_ea,
                     ctx.s_eb, ctx.s_cl, a, b, isv, g.min_opening, g.max_opening,
                     g.finger_length, g.mu, sq, ex, cg[0], cg[1], ctx.radius, ctx.extent,
-                    F, I)
-        if (I[:, GK.I_STATUS] == 2).any():
-            _resolve(ctx, gripper, a, b, isv, I)
-    keep = I[:, GK.I_STATUS] == 1
-    return F[keep], I[keep]
+                    F, IN)
+        if (IN[:, GK.I_STATUS] == 2).any():
+            _resolve(ctx, gripper, a, b, isv, IN)
+    keep = IN[:, GK.I_STATUS] == 1
+    return F[keep], IN[keep]
 
 
 def _feasible_chunks(ctx, gripper, angle_tol, kinds, chunk):
     for mode, a, b in _candidates(ctx, angle_tol, chunk):
-        F, I = _evaluate(ctx, gripper, kinds, mode, a, b)
+        F, IN = _evaluate(ctx, gripper, kinds, mode, a, b)
         if F.shape[0]:
-            yield F, I
+            yield F, IN
 
 
-def _order(F: np.ndarray, I: np.ndarray) -> np.ndarray:
+def _order(F: np.ndarray, IN: np.ndarray) -> np.ndarray:
     """Best first: score desc, squeeze first, then by contact records."""
-    return np.lexsort((I[:, GK.I_REC1], I[:, GK.I_REC0], I[:, GK.I_KIND], -F[:, GK.F_SCORE]))
+    return np.lexsort((IN[:, GK.I_REC1], IN[:, GK.I_REC0], IN[:, GK.I_KIND], -F[:, GK.F_SCORE]))
 
 
 def grasps(polygon_or_ropes, gripper: Gripper = Gripper(), *, angle_tol: float = 0.0,
            kinds=KINDS, top: int | None = None, chunk_size: int = _DEFAULT_CHUNK) -> Grasps:
     """All parallel-jaw grasps of a polygon, best first.
 
-    PLACEHOLDER
+    Parameters
+    ----------
+    polygon_or_ropes : array_like, shapely geometry or Ropes
+        Anything :func:`convexrope.ropes` accepts, or its result.
+    gripper : Gripper, default Gripper()
+        The gripper model (module docstring); lengths in the polygon's units.
+    angle_tol : float, default 0
+        Largest angle, in radians (below pi/4), between two surfaces that are
+        still paired.  0: exactly parallel surfaces only (exact decisions).
+        Larger: nearly parallel pairs are added, evaluated approximately
+        (``misalignment`` > 0).
+    kinds : sequence of {'squeeze', 'expansion'} or one of them
+        Which grasp kinds to keep.
+    top : int, optional
+        Keep only the ``top`` best grasps (the first ``top`` of the full
+        list, same order).  Memory stays bounded by ``top`` plus one chunk of
+        candidates; ``Grasps.total`` still counts every feasible grasp.
+    chunk_size : int
+        Candidates evaluated per batch (memory / speed trade-off only).
+
+    Returns
+    -------
+    Grasps
+
+    Raises
+    ------
+    InvalidPolygonError
+        If the polygon is invalid (see :func:`convexrope.ropes`).
+    ValueError, TypeError
+        For invalid arguments.
+
+    Examples
+    --------
+    >>> from convexrope.grasps import grasps
+    >>> G = grasps([(0, 0), (4, 0), (4, 2), (0, 2)], top=1)
+    >>> len(G), G.total, G[0].width
+    (1, 4, 2.0)
     """
     angle_tol, kinds, top = _check_args(gripper, angle_tol, kinds, top)
     r = _as_ropes(polygon_or_ropes)
@@ -924,14 +1250,25 @@ def grasps(polygon_or_ropes, gripper: Gripper = Gripper(), *, angle_tol: float =
     keepI = np.zeros((0, GK.N_I), np.int64)
     parts_F, parts_I = [], []
     total = 0
-    for F, I in _feasible_chunks(ctx, gripper, angle_tol, kinds, chunk):
+    for F, IN in _feasible_chunks(ctx, gripper, angle_tol, kinds, chunk):
         total += F.shape[0]
         if top is None:
             parts_F.append(F)
-            parts_I.append(I)
-        else:
+            parts_I.append(IN)
+        elif top > 0:
+            if keepF.shape[0] == top:
+                # only rows that can enter the best `top` (ties resolved below)
+                sel = F[:, GK.F_SCORE] >= keepF[-1, GK.F_SCORE]
+                F, IN = F[sel], IN[sel]
+                if not F.shape[0]:
+                    continue
             F2 = np.concatenate([keepF, F])
-            I2 = np.concatenate([keepI, I])
+            I2 = np.concatenate([keepI, IN])
+            if F2.shape[0] > 4 * top + 1024:
+                # cut to the rows scoring at least the top-th best, then sort
+                kth = np.partition(-F2[:, GK.F_SCORE], top - 1)[top - 1]
+                sel = -F2[:, GK.F_SCORE] <= kth
+                F2, I2 = F2[sel], I2[sel]
             o = _order(F2, I2)[:top]
             keepF, keepI = F2[o], I2[o]
     if top is None:
@@ -946,12 +1283,17 @@ def grasps(polygon_or_ropes, gripper: Gripper = Gripper(), *, angle_tol: float =
 def iter_grasps(polygon_or_ropes, gripper: Gripper = Gripper(), *, angle_tol: float = 0.0,
                 kinds=KINDS, chunk_size: int = _DEFAULT_CHUNK) -> Iterator[Grasp]:
     """The grasps of :func:`grasps`, generated lazily in enumeration order
-    (not sorted), holding about ``chunk_size`` candidates in memory at a time.
+    (not sorted by score, but deterministic), holding about ``chunk_size``
+    candidates in memory at a time: for outputs too large to keep.
 
-    PLACEHOLDER
+    Examples
+    --------
+    >>> from convexrope.grasps import iter_grasps
+    >>> sum(1 for g in iter_grasps([(0, 0), (4, 0), (4, 2), (0, 2)]) if g.width == 2)
+    2
     """
     angle_tol, kinds, _ = _check_args(gripper, angle_tol, kinds, None)
     ctx = _context(_as_ropes(polygon_or_ropes))
-    for F, I in _feasible_chunks(ctx, gripper, angle_tol, kinds, max(1, int(chunk_size))):
+    for F, IN in _feasible_chunks(ctx, gripper, angle_tol, kinds, max(1, int(chunk_size))):
         for k in range(F.shape[0]):
-            yield _make_grasp(ctx, F[k], I[k])
+            yield _make_grasp(ctx, F[k], IN[k])
