@@ -103,8 +103,9 @@ def fig10(n, rng=None):
 
 
 PARTS = {"star": star, "wiggly": wiggly, "comb": comb, "gear": gear, "fig10": fig10}
-#: quadratic output: larger sizes take minutes (k ~ n^2 / 16)
-QUADRATIC = {"comb", "gear"}
+#: quadratic: comb and gear output (k ~ n^2 / 16); fig10 pockets (the ropes
+#: themselves take O(n^2) there, Sec. VI)
+QUADRATIC = {"comb", "gear", "fig10"}
 
 
 def _t(f, *a, **k):

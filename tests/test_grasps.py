@@ -82,6 +82,12 @@ DESIGNED = {
     "gear": gear(), "gear2": gear(2, 10), "U_slot": FIX["U"], "spiral": FIX["spiral"],
     "comb_fig10": FIX["comb_small"], "square_collinear": FIX["square_collinear"],
     "leftmost_ties": FIX["leftmost_ties"],
+    # a finger along y = 3 from the right reaches (2, 3), where the line runs
+    # on along the edge to the hidden vertex (1, 3) whose material lies on the
+    # other side: the edge contact (5,3)-(4,3) ends, closed, at (2, 3)
+    "edge_run_wrong_side": [(5, 1), (5, 2), (5, 3), (4, 3), (4, 2), (4, 1), (3, 1), (3, 2),
+                            (2, 2), (1, 2), (1, 3), (2, 3), (2, 4), (1, 5), (0, 5), (0, 4),
+                            (0, 3), (0, 1), (2, 0)],
 }
 
 
@@ -629,35 +635,34 @@ def test_pocket_envelope_matches_linear_scan():
     """The polar envelopes answer a vertex contact's tip ray exactly as a scan
     of the whole pocket chain does."""
     @njit
-    def both(X, Y, nxt, prv, src_c, src_w, ptr, gv, seg, init, a_v, s_h, s_q):
+    def both(X, Y, nxt, prv, src_c, src_w, a_v, s_h, s_q):
+        n = X.shape[0]
+        buf = np.empty(n + 1, np.int64)
+        grp = np.full(n, -1, np.int64)
+        gv0 = np.empty(n + 1, np.int64)
+        sg0 = np.empty(n + 1, np.int64)
+        gv1 = np.empty(n + 1, np.int64)
+        sg1 = np.empty(n + 1, np.int64)
         bad = 0
         tot = 0
         for v in a_v:
+            G0, i0, G1, i1 = GK.vertex_envelopes(X, Y, nxt, prv, src_c, src_w, v, buf, grp,
+                                                 gv0, sg0, gv1, sg1)
             a = prv[v]
             b = nxt[v]
-            s = src_c[v]
-            s2 = src_w[v]
             for k in range(s_h.shape[0]):
                 for flip in range(2):
                     dq = s_q[k] if flip == 0 else s_h[k]
                     dh = s_h[k] if flip == 0 else s_q[k]
                     if GK.rel_cmp(X[v], Y[v], X[a], Y[a], X[dq], Y[dq], X[dh], Y[dh],
                                   X[v], Y[v], X[b], Y[b]) >= 0:
-                        continue
+                        continue  # not in v's exterior wedge
                     r1 = GK.vertex_end(X, Y, nxt, prv, src_c, src_w, v, dq, dh,
-                                       ptr, gv, seg, init)
-                    c0 = GK.rel_cmp(X[v], Y[v], X[a], Y[a], X[dq], Y[dq], X[dh], Y[dh],
-                                    X[v], Y[v], X[s], Y[s])
-                    c1 = GK.rel_cmp(X[v], Y[v], X[a], Y[a], X[dq], Y[dq], X[dh], Y[dh],
-                                    X[v], Y[v], X[s2], Y[s2])
-                    if c0 < 0:
-                        r2 = GK._scan_chain(X, Y, nxt, v, dq, dh, s, a)
-                    elif c1 > 0:
-                        r2 = GK._scan_chain(X, Y, nxt, v, dq, dh, b, s2)
-                    else:
-                        continue
+                                       gv0, sg0, G0, i0, gv1, sg1, G1, i1)
+                    r2 = GK.vertex_end(X, Y, nxt, prv, src_c, src_w, v, dq, dh,
+                                       gv0, sg0, -1, -1, gv1, sg1, -1, -1)
                     tot += 1
-                    if r1[0] != r2[0] or r1[1] != r2[1]:
+                    if r1[0] != r2[0] or r1[1] != r2[1] or r1[2] != r2[2]:
                         bad += 1
         return bad, tot
 
@@ -671,37 +676,45 @@ def test_pocket_envelope_matches_linear_scan():
         else:
             pts = polygons.degenerate(rng, rng.randint(8, 25))
         ctx = GM._context(convexrope.ropes(pts))
-        need = np.zeros(ctx.n, np.bool_)
-        need[ctx.a_v] = True  # an envelope for every vertex with an arc
-        pk = GK.build_pockets(ctx.X, ctx.Y, ctx.nxt, ctx.prv, ctx.src_c, ctx.src_w, need)
-        bad, tot = both(ctx.X, ctx.Y, ctx.nxt, ctx.prv, ctx.src_c, ctx.src_w, *pk,
-                        ctx.a_v, ctx.s_h, ctx.s_q)
+        bad, tot = both(ctx.X, ctx.Y, ctx.nxt, ctx.prv, ctx.src_c, ctx.src_w, ctx.a_v,
+                        ctx.s_h, ctx.s_q)
         assert bad == 0, pts
         total += tot
     assert total > 1000
 
 
-def test_arc_counts_match_the_sweep():
-    """The exact per-arc candidate counts (used to decide which pockets get an
-    envelope) equal what the stabbing sweep reports."""
+def test_vertex_candidates_are_exactly_the_arc_stabbings():
+    """The (surface, vertex) candidates, read off sorted directions by binary
+    search, are exactly the pairs whose palm direction lies strictly inside
+    the vertex's arc of the other sense (brute force, exact)."""
     for seed in range(12):
         rng = random.Random(seed)
         pts = (polygons.random_star(rng, rng.randint(8, 40), radius=1000) if seed % 2
                else polygons.degenerate(rng, rng.randint(8, 25)))
         ctx = GM._context(convexrope.ropes(pts))
-        srt = ctx.s_order
-        cnt = GK.arc_counts(ctx.X, ctx.Y, np.ascontiguousarray(srt[ctx.s_sense[srt] == 0]),
-                            np.ascontiguousarray(srt[ctx.s_sense[srt] == 1]), ctx.s_h, ctx.s_q,
-                            ctx.a_sense, ctx.a_l0, ctx.a_l1, ctx.a_u0, ctx.a_u1, ctx.a_wraps)
-        want = {}
-        for v, sn, c in zip(ctx.a_v.tolist(), ctx.a_sense.tolist(), cnt.tolist(), strict=True):
-            want[(v, sn)] = c
-        got = dict.fromkeys(want, 0)
+        X, Y = ctx.X, ctx.Y
+        want = set()
+        for i in range(ctx.a_v.shape[0]):
+            v = int(ctx.a_v[i])
+            ref = int(ctx.prv[v])
+            lo = (int(ctx.a_l0[i]), int(ctx.a_l1[i]))
+            hi = (int(ctx.a_u0[i]), int(ctx.a_u1[i]))
+            for k in range(ctx.m):
+                if ctx.s_sense[k] == ctx.a_sense[i]:
+                    continue
+                d = (int(ctx.s_h[k]), int(ctx.s_q[k]))
+                below = GK.rel_cmp(X[v], Y[v], X[ref], Y[ref], X[lo[0]], Y[lo[0]], X[lo[1]],
+                                   Y[lo[1]], X[d[0]], Y[d[0]], X[d[1]], Y[d[1]])
+                above = GK.rel_cmp(X[v], Y[v], X[ref], Y[ref], X[d[0]], Y[d[0]], X[d[1]],
+                                   Y[d[1]], X[hi[0]], Y[hi[0]], X[hi[1]], Y[hi[1]])
+                if below < 0 and above < 0:
+                    want.add((k, v))
+        got = []
         for mode, a, b in GM._candidates(ctx, 0.0, 7):
             if mode == "sv":
-                for s_, v in zip(a.tolist(), b.tolist(), strict=True):
-                    got[(v, 1 - int(ctx.s_sense[s_]))] += 1
-        assert got == want
+                got += list(zip(a.tolist(), b.tolist(), strict=True))
+        assert len(got) == len(set(got))
+        assert set(got) == want
 
 
 def test_doctests():

@@ -277,15 +277,24 @@ def build_surfaces(X, Y, nxt, prv, visible, src_c, src_w,
             if not visible[j]:
                 continue
             s = src[j]
-            absorbed = False
+            along = -1
             for nb in (nxt[j], prv[j]):
                 if (
                     orient_xy(X[s], Y[s], X[j], Y[j], X[nb], Y[nb]) == 0
                     and dot_xy(X[s], Y[s], X[j], Y[j], X[j], Y[j], X[nb], Y[nb]) > 0
                 ):
-                    absorbed = True
-            if absorbed:
-                status[sn * n + j] = 2
+                    along = nb
+            if along >= 0:
+                # the finger line runs on along the edge (j, along): the run
+                # continues (and a longer record carries it) when that edge is
+                # touched from the same side, i.e. when `along` is visible with
+                # source j; otherwise the edge's material is on the other side
+                # and no contact is made beyond the tip at j -- this record
+                # is then not a contact either (the previous one ends at j)
+                if visible[along] and src[along] == j:
+                    status[sn * n + j] = 2
+                else:
+                    status[sn * n + j] = 3
                 continue
             c = shc[j]
             if estart[j] == j and c != 0.0:
@@ -446,85 +455,27 @@ def _count_before(X, Y, srt, s_h, s_q, fx, fy, tx, ty, strict):
 
 
 @njit(cache=True)
-def arc_counts(X, Y, srt_c, srt_w, s_h, s_q, a_sense, l0, l1, u0, u1, wraps):
-    """Number of surface directions (of the opposite sense) strictly inside
-    each vertex arc: how many vertex-contact candidates it will produce."""
+def arc_ranges(X, Y, srt_c, srt_w, s_h, s_q, a_sense, l0, l1, u0, u1, wraps):
+    """For each vertex arc, the surfaces of the opposite sense whose palm
+    direction lies strictly inside it: a cyclic range [lo, hi) of that
+    sense's exactly sorted surfaces (``srt_w`` for a ccw arc, ``srt_c`` for a
+    cw one); for an arc containing angle 0 the range wraps (lo > hi allowed,
+    meaning [lo, M) then [0, hi)).  Returns (lo, hi, count)."""
     k = a_sense.shape[0]
-    out = np.zeros(k, np.int64)
+    lo = np.zeros(k, np.int64)
+    hi = np.zeros(k, np.int64)
+    cnt = np.zeros(k, np.int64)
     for i in range(k):
         srt = srt_w if a_sense[i] == 0 else srt_c
-        le_lo = _count_before(X, Y, srt, s_h, s_q, X[l0[i]], Y[l0[i]], X[l1[i]], Y[l1[i]], False)
-        lt_hi = _count_before(X, Y, srt, s_h, s_q, X[u0[i]], Y[u0[i]], X[u1[i]], Y[u1[i]], True)
+        a = _count_before(X, Y, srt, s_h, s_q, X[l0[i]], Y[l0[i]], X[l1[i]], Y[l1[i]], False)
+        b = _count_before(X, Y, srt, s_h, s_q, X[u0[i]], Y[u0[i]], X[u1[i]], Y[u1[i]], True)
+        lo[i] = a
+        hi[i] = b
         if wraps[i]:
-            out[i] = srt.shape[0] - le_lo + lt_hi
+            cnt[i] = srt.shape[0] - a + b
         else:
-            out[i] = max(lt_hi - le_lo, 0)
-    return out
-
-
-@njit(cache=True)
-def sweep_init(n_arcs, wraps, arc_sense):
-    """Doubly linked active lists for the stabbing sweep: nodes 0..n_arcs-1
-    are arcs, n_arcs + s is the sentinel of the list of sense s."""
-    nx = np.empty(n_arcs + 2, np.int64)
-    pv = np.empty(n_arcs + 2, np.int64)
-    for s in range(2):
-        hd = n_arcs + s
-        nx[hd] = hd
-        pv[hd] = hd
-    for i in range(n_arcs):
-        nx[i] = -1
-        pv[i] = -1
-        if wraps[i]:
-            hd = n_arcs + arc_sense[i]
-            nx[i] = nx[hd]
-            pv[i] = hd
-            pv[nx[hd]] = i
-            nx[hd] = i
-    return nx, pv
-
-
-@njit(cache=True)
-def sweep_step(order, ev_type, ev_id, arc_sense, arc_vertex, s_sense, nx, pv,
-               ptr, cap, out_s, out_v):
-    """Advance the stabbing sweep from event ``ptr``.  Events sorted by exact
-    direction, at equal directions arc ends (type 0) before surfaces (1)
-    before arc starts (2): arcs are open.  For each surface, every active arc
-    of the opposite sense is reported.  Stops after the surface at which at
-    least ``cap`` pairs have been written (out buffers must hold cap + arcs).
-    Returns (ptr, count)."""
-    n_arcs = arc_sense.shape[0]
-    cnt = 0
-    E = order.shape[0]
-    while ptr < E:
-        e = order[ptr]
-        ty = ev_type[e]
-        i = ev_id[e]
-        ptr += 1
-        if ty == 0:
-            a = pv[i]
-            b = nx[i]
-            nx[a] = b
-            pv[b] = a
-            nx[i] = -1
-            pv[i] = -1
-        elif ty == 2:
-            hd = n_arcs + arc_sense[i]
-            nx[i] = nx[hd]
-            pv[i] = hd
-            pv[nx[hd]] = i
-            nx[hd] = i
-        else:
-            hd = n_arcs + (1 - s_sense[i])
-            k = nx[hd]
-            while k != hd:
-                out_s[cnt] = i
-                out_v[cnt] = arc_vertex[k]
-                cnt += 1
-                k = nx[k]
-            if cnt >= cap:
-                break
-    return ptr, cnt
+            cnt[i] = max(b - a, 0)
+    return lo, hi, cnt
 
 
 # --------------------------------------------------------------------------
@@ -819,66 +770,51 @@ def _walk_chain(nxt, first, last, n, buf):
 
 
 @njit(cache=True)
-def build_pockets(X, Y, nxt, prv, src_c, src_w, need):
-    """Polar envelopes of both pockets of every vertex v with ``need[v]``:
-    pocket 0 the chain src_c[v] .. prv[v] (closed by the ccw rope segment),
-    pocket 1 the chain nxt[v] .. src_w[v].  Directions are measured from
-    v -> prv[v].  Returns CSR arrays (ptr of length 2n + 1, group vertex,
-    nearest edge after the group) and the nearest edge before the first
-    group, per pocket."""
-    n = X.shape[0]
-    ptr = np.zeros(2 * n + 1, np.int64)
-    buf = np.empty(n + 1, np.int64)
-    total = 0
-    for v in range(n):
-        if not need[v]:
-            continue
-        for side in range(2):
-            if side == 0:
-                f, l_ = src_c[v], prv[v]
-            else:
-                f, l_ = nxt[v], src_w[v]
-            if f == l_:
-                continue
-            total += _walk_chain(nxt, f, l_, n, buf)
-    gv = np.empty(max(total, 1), np.int64)
-    seg = np.empty(max(total, 1), np.int64)
-    init = np.full(2 * n, -1, np.int64)
-    grp_of = np.full(n, -1, np.int64)
-    base = 0
-    for v in range(n):
-        for side in range(2):
-            ptr[2 * v + side] = base
-            if not need[v]:
-                continue
-            if side == 0:
-                f, l_ = src_c[v], prv[v]
-            else:
-                f, l_ = nxt[v], src_w[v]
-            if f == l_:
-                continue
-            c = _walk_chain(nxt, f, l_, n, buf)
-            G, i0 = _envelope(X, Y, nxt, v, prv[v], buf[:c].copy(), grp_of, gv, seg, base)
-            init[2 * v + side] = i0
-            base += G
-    ptr[2 * n] = base
-    return ptr, gv[:max(base, 1)].copy(), seg[:max(base, 1)].copy(), init
+def pocket_length(nxt, first, last, pos, n):
+    """Number of vertices of the chain first -> ... -> last (CCW walk), from
+    the CCW positions ``pos``."""
+    return (pos[last] - pos[first]) % n + 1
 
 
 @njit(cache=True)
-def _pocket_query(X, Y, v, ref, dq, dh, ptr, gv, seg, init, slot):
+def vertex_envelopes(X, Y, nxt, prv, src_c, src_w, v, chain_buf, grp_of,
+                     gv0, seg0, gv1, seg1):
+    """Polar envelopes (see :func:`_envelope`) of both pockets of v: pocket 0
+    the chain src_c[v] .. prv[v] (closed by the ccw rope segment), pocket 1
+    the chain nxt[v] .. src_w[v].  Directions are measured from v -> prv[v].
+    Returns (G0, init0, G1, init1); G = -1 for an empty pocket."""
+    n = X.shape[0]
+    out = np.full(4, -1, np.int64)
+    for side in range(2):
+        if side == 0:
+            f = src_c[v]
+            l_ = prv[v]
+        else:
+            f = nxt[v]
+            l_ = src_w[v]
+        if f == l_:
+            continue
+        c = _walk_chain(nxt, f, l_, n, chain_buf)
+        if side == 0:
+            G, i0 = _envelope(X, Y, nxt, v, prv[v], chain_buf[:c], grp_of, gv0, seg0, 0)
+        else:
+            G, i0 = _envelope(X, Y, nxt, v, prv[v], chain_buf[:c], grp_of, gv1, seg1, 0)
+        out[2 * side] = G
+        out[2 * side + 1] = i0
+    return out[0], out[1], out[2], out[3]
+
+
+@njit(cache=True)
+def _pocket_query(X, Y, v, ref, dq, dh, gv, seg, G, init):
     """Nearest chain edge (start vertex) crossed by the ray from v with
-    direction p_dh - p_dq, from the envelope; -2 when the direction is exactly
-    a group direction (the caller scans), -1 if none."""
-    lo = ptr[slot]
-    hi = ptr[slot + 1]
+    direction p_dh - p_dq, from an envelope with G groups; -2 when the
+    direction is exactly a group direction (the caller scans), -1 if none."""
     vx = X[v]
     vy = Y[v]
     rx = X[ref]
     ry = Y[ref]
-    # number of groups with direction < query
-    a = lo
-    b = hi
+    a = 0
+    b = G
     while a < b:
         mid = (a + b) >> 1
         x = gv[mid]
@@ -886,17 +822,18 @@ def _pocket_query(X, Y, v, ref, dq, dh, ptr, gv, seg, init, slot):
             a = mid + 1
         else:
             b = mid
-    if a < hi:
+    if a < G:
         x = gv[a]
         if rel_cmp(vx, vy, rx, ry, vx, vy, X[x], Y[x], X[dq], Y[dq], X[dh], Y[dh]) == 0:
             return -2
-    if a == lo:
-        return init[slot]
+    if a == 0:
+        return init
     return seg[a - 1]
 
 
 @njit(cache=True)
-def vertex_end(X, Y, nxt, prv, src_c, src_w, v, dq, dh, ptr, gv, seg, init):
+def vertex_end(X, Y, nxt, prv, src_c, src_w, v, dq, dh, gv0, seg0, G0, init0,
+               gv1, seg1, G1, init1):
     """Where the tip of a finger touching vertex v alone, with approach
     direction p_dh - p_dq, first meets the polygon beyond v: (kind, a, b) with
     kind 0 never, 2 vertex a, 3 inside edge (a, b).
@@ -904,7 +841,8 @@ def vertex_end(X, Y, nxt, prv, src_c, src_w, v, dq, dh, ptr, gv, seg, init):
     The approach lies in v's exterior wedge; if it lies in v's free arc the
     ray escapes; otherwise it enters one of the two pockets closed by the
     cardioid hull of v (Fig. 4) and its first hit is on that pocket's chain
-    (the argument of ``_kernels.shoot``)."""
+    (the argument of ``_kernels.shoot``): looked up in the pocket's envelope
+    when there is one (G >= 0), else scanned edge by edge."""
     a = prv[v]
     b = nxt[v]
     s = src_c[v]
@@ -913,9 +851,10 @@ def vertex_end(X, Y, nxt, prv, src_c, src_w, v, dq, dh, ptr, gv, seg, init):
     vy = Y[v]
     c0 = rel_cmp(vx, vy, X[a], Y[a], X[dq], Y[dq], X[dh], Y[dh], vx, vy, X[s], Y[s])
     if c0 < 0:
-        e = _pocket_query(X, Y, v, a, dq, dh, ptr, gv, seg, init, 2 * v)
-        if e >= 0:
-            return 3, e, nxt[e]
+        if G0 >= 0:
+            e = _pocket_query(X, Y, v, a, dq, dh, gv0, seg0, G0, init0)
+            if e >= 0:
+                return 3, e, nxt[e]
         return _scan_chain(X, Y, nxt, v, dq, dh, s, a)
     if c0 == 0:
         return 2, s, -1
@@ -924,9 +863,10 @@ def vertex_end(X, Y, nxt, prv, src_c, src_w, v, dq, dh, ptr, gv, seg, init):
         return 0, -1, -1
     if c1 == 0:
         return 2, s2, -1
-    e = _pocket_query(X, Y, v, a, dq, dh, ptr, gv, seg, init, 2 * v + 1)
-    if e >= 0:
-        return 3, e, nxt[e]
+    if G1 >= 0:
+        e = _pocket_query(X, Y, v, a, dq, dh, gv1, seg1, G1, init1)
+        if e >= 0:
+            return 3, e, nxt[e]
     return _scan_chain(X, Y, nxt, v, dq, dh, b, s2)
 
 
@@ -1167,10 +1107,10 @@ def _finish(F, IN, t, PX, PY, r, ux, uy, base, offb, sgn, kind, lam_lo0, lam_h0,
 
 
 @njit(cache=True)
-def evaluate(X, Y, PX, PY, nxt, prv, src_c, src_w, pk_ptr, pk_gv, pk_seg, pk_init,
-             rec_status, s_h, s_q, s_sense, s_far, s_st, s_ek, s_ea, s_eb, s_cl,
+def evaluate(X, Y, PX, PY, nxt, prv, src_c, src_w, pos, rec_status,
+             s_h, s_q, s_sense, s_far, s_st, s_ek, s_ea, s_eb, s_cl,
              cand_s, cand_o, cand_v, min_o, max_o, flen, mu, allow_sq, allow_ex,
-             cgx, cgy, R, scale, F, IN):
+             cgx, cgy, R, scale, hull, F, IN):
     """Check exactly parallel candidate pairs against the gripper model.
 
     Candidate t pairs surface ``cand_s[t]`` with surface ``cand_o[t]``
@@ -1182,6 +1122,19 @@ def evaluate(X, Y, PX, PY, nxt, prv, src_c, src_w, pk_ptr, pk_gv, pk_seg, pk_ini
     N = cand_s.shape[0]
     m = s_h.shape[0]
     nv = X.shape[0]
+    # per-vertex pocket envelopes, built when a run of candidates of one
+    # vertex is long enough to pay for them (candidates come grouped by vertex)
+    chain_buf = np.empty(nv + 1, np.int64)
+    grp_of = np.full(nv, -1, np.int64)
+    gv0 = np.empty(nv + 1, np.int64)
+    seg0 = np.empty(nv + 1, np.int64)
+    gv1 = np.empty(nv + 1, np.int64)
+    seg1 = np.empty(nv + 1, np.int64)
+    env_v = -1
+    G0 = -1
+    i0 = -1
+    G1 = -1
+    i1 = -1
     for t in range(N):
         for c in range(N_I):
             IN[t, c] = -1
@@ -1274,8 +1227,20 @@ def evaluate(X, Y, PX, PY, nxt, prv, src_c, src_w, pk_ptr, pk_gv, pk_seg, pk_ini
             if e2 == 2:
                 unc |= 8
         if isv:
+            if v != env_v:
+                env_v = v
+                G0 = -1
+                G1 = -1
+                q = 1
+                while t + q < N and cand_v[t + q] and cand_o[t + q] == v:
+                    q += 1
+                c = pocket_length(nxt, src_c[v], prv[v], pos, nv) + pocket_length(
+                    nxt, nxt[v], src_w[v], pos, nv)
+                if c > 16 and q > 2.0 * np.log2(c):
+                    G0, i0, G1, i1 = vertex_envelopes(X, Y, nxt, prv, src_c, src_w, v,
+                                                      chain_buf, grp_of, gv0, seg0, gv1, seg1)
             vk, va, vb = vertex_end(X, Y, nxt, prv, src_c, src_w, v, d0q, d0h,
-                                    pk_ptr, pk_gv, pk_seg, pk_init)
+                                    gv0, seg0, G0, i0, gv1, seg1, G1, i1)
             if vk == 2:
                 # open if the vertex hit begins the next contact on this line
                 sv = 1 - s_sense[si]
@@ -1307,14 +1272,23 @@ def evaluate(X, Y, PX, PY, nxt, prv, src_c, src_w, pk_ptr, pk_gv, pk_seg, pk_ini
         end1 = _end_lam(PX, PY, r, ux, uy, h1, k1, a1, b1, c1)
         tmax = min(end0, end1)
         if flen < np.inf:
-            palm = _palm_min(PX, PY, r, ux, uy, min(0.0, offb), max(0.0, offb), f0, f1) + flen
             tol = _FILTER * (scale + flen)
-            if tmin > palm + tol:
-                continue
-            if abs(tmin - palm) <= tol:
-                unc |= 16
-            if palm < tmax:
-                tmax = palm
+            # the palm cannot bind if even the part's nearest hull point (a
+            # lower bound of the strip's nearest point) is far enough back
+            hmin = np.inf
+            for x in hull:
+                lx = _lam(PX, PY, r, ux, uy, x)
+                if lx < hmin:
+                    hmin = lx
+            if tmax > hmin + flen - 4.0 * tol:
+                palm = _palm_min(PX, PY, r, ux, uy, min(0.0, offb), max(0.0, offb), f0, f1)
+                palm += flen
+                if tmin > palm + tol:
+                    continue
+                if abs(tmin - palm) <= tol:
+                    unc |= 16
+                if palm < tmax:
+                    tmax = palm
         IN[t, I_STATUS] = 2 if unc else 1
         IN[t, I_UNC] = unc
         _finish(F, IN, t, PX, PY, r, ux, uy, 0.0, offb, 1.0 if kind == 0 else -1.0, kind,

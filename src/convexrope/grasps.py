@@ -89,8 +89,9 @@ A grasp pairs one ``'ccw'`` and one ``'cw'`` contact whose approach
 directions are *exactly* equal (parallel, not anti-parallel: reachable from
 the same side).  Surface directions are sorted with an exact comparator
 (half-plane, then the sign of a cross product) and grouped, so the pairs are
-enumerated without testing all pairs.  Vertex contacts are found by an
-angular sweep of the surface directions against the vertices' arcs.  The
+enumerated without testing all pairs.  The surfaces a vertex contact can
+face are those whose direction lies in the vertex's arc: a cyclic range of
+the sorted directions, found by two exact binary searches.  The
 *kind* follows from which side of the ``'ccw'`` finger the ``'cw'`` finger
 lies on: on its left (the part between the jaws) a ``'squeeze'``, on its
 right (the jaws inside a pocket, pushing outward) an ``'expansion'``.  With
@@ -180,16 +181,18 @@ of a finger that complies to the small angle.
 
 Complexity
 ----------
-With ``m <= 2n`` surfaces, ``a`` vertex arcs and ``k`` candidate pairs:
-O(n) for the surfaces (given the ropes), O(m log m) to sort directions,
-O((m + a) log(m + a)) for the vertex sweep, plus O(k) pair evaluations;
-surface pairs are exactly the grasp candidates with equal directions (no
-all-pairs test), vertex candidates are the (surface, vertex) pairs whose
-direction lies in the vertex's arc.  A vertex contact's tip ray is answered
-in O(log c) from a polar envelope of its pocket (c edges), built once per
-polygon in O(c log c).  A finite ``finger_length`` adds an O(n) palm scan
-per feasible candidate.  ``top=K`` keeps at most K grasps plus one chunk of
-candidates in memory; :func:`iter_grasps` streams them.
+With ``m <= 2n`` surfaces, ``a <= 2n`` vertex arcs and ``k`` candidate
+pairs: O(n) for the surfaces (given the ropes), O(m log m) to sort the
+directions, O(a log m) for the arcs' ranges, plus one evaluation per
+candidate.  Surface candidates are exactly the pairs with equal directions
+(no all-pairs test); vertex candidates are the (surface, vertex) pairs whose
+direction lies in the vertex's arc.  A vertex contact's tip ray is shot into
+one pocket of the vertex's cardioid hull (c edges): by a scan, O(c), or,
+when the vertex has more than about 2 log2(c) candidates in a batch, from a
+polar envelope of the pocket built for it in O(c log c) and queried in
+O(log c).  A finite ``finger_length`` adds an O(n) palm scan per feasible
+candidate.  ``top=K`` keeps at most K grasps plus one batch of candidates in
+memory; :func:`iter_grasps` streams them.
 
 Examples
 --------
@@ -437,8 +440,13 @@ class _Context:
             X, Y, self.nxt, self.prv, vis, self.src_c, self.src_w
         )
         self.a_wraps = GK.arc_wraps(X, Y, self.a_l0, self.a_l1, self.a_u0, self.a_u1)
-        self._events = None
-        self._pockets = None
+        self._arc_rows = None
+        self.hull = np.ascontiguousarray(r.hull, dtype=np.int64)
+        n_ = self.n
+        pos = np.empty(n_, np.int64)
+        walk = np.arange(n_) if r.input_ccw else (-np.arange(n_)) % n_
+        pos[(r.start + walk) % n_] = np.arange(n_)
+        self.pos = pos  # CCW position of each vertex, from the start vertex
         # part centroid and radius (floats)
         x0, y0 = self.PX[0], self.PY[0]
         xs, ys = self.PX - x0, self.PY - y0
@@ -453,56 +461,36 @@ class _Context:
         self.radius = float(np.hypot(self.PX - self.centroid[0], self.PY - self.centroid[1]).max())
         self.extent = float(np.abs(P).max())
 
-    # -- stabbing events: arcs of vertex contacts vs surface directions -----
-    def events(self):
-        if self._events is None:
-            X, Y = self.X, self.Y
-            na, m = self.a_v.shape[0], self.m
-            fr = np.concatenate([self.a_u0, self.s_h, self.a_l0])
-            to = np.concatenate([self.a_u1, self.s_q, self.a_l1])
-            ty = np.concatenate([np.zeros(na, np.int64), np.ones(m, np.int64),
-                                 np.full(na, 2, np.int64)])
-            ids = np.concatenate([np.arange(na), np.arange(m), np.arange(na)]).astype(np.int64)
-            big = max(na, m) + 1
-            rank = ty * big + ids
-            order = GK.sort_directions(X[fr], Y[fr], X[to], Y[to], rank)
-            self._events = (order, ty, ids)
-        return self._events
-
-    def pockets(self):
-        """Polar envelopes of the pockets of the vertices whose contact arcs
-        receive many tip rays compared with the pockets' lengths (the others
-        are scanned edge by edge).  Their total size is capped at
-        ``_POCKET_BUDGET(n)`` entries: pockets can sum to O(n^2) (Fig. 10)."""
-        if self._pockets is None:
-            need = np.zeros(self.n, np.bool_)
+    # -- vertex contacts: for each arc, a cyclic range of sorted surfaces ----
+    def arc_rows(self):
+        """(rows, lo, count, target): arc ``rows[i]`` pairs with the surfaces
+        ``target[lo[i] : lo[i] + count[i]]`` (a wrapping range is split in
+        two rows); rows are grouped by vertex."""
+        if self._arc_rows is None:
+            srt = self.s_order
+            srt_c = np.ascontiguousarray(srt[self.s_sense[srt] == 0])
+            srt_w = np.ascontiguousarray(srt[self.s_sense[srt] == 1])
+            lo, hi, cnt = GK.arc_ranges(self.X, self.Y, srt_c, srt_w, self.s_h, self.s_q,
+                                        self.a_sense, self.a_l0, self.a_l1, self.a_u0,
+                                        self.a_u1, self.a_wraps)
+            target = np.concatenate([srt_c, srt_w])
+            base = np.where(self.a_sense == 0, srt_c.shape[0], 0)  # ccw arc: cw surfaces
+            M = np.where(self.a_sense == 0, srt_w.shape[0], srt_c.shape[0])
+            wrap = self.a_wraps & (cnt > 0)
             na = self.a_v.shape[0]
-            if na:
-                srt = self.s_order
-                srt_c = np.ascontiguousarray(srt[self.s_sense[srt] == 0])
-                srt_w = np.ascontiguousarray(srt[self.s_sense[srt] == 1])
-                cnt = GK.arc_counts(self.X, self.Y, srt_c, srt_w, self.s_h, self.s_q,
-                                    self.a_sense, self.a_l0, self.a_l1, self.a_u0, self.a_u1,
-                                    self.a_wraps)
-                q = np.zeros(self.n, np.int64)
-                np.add.at(q, self.a_v, cnt)
-                # pocket lengths from CCW positions
-                n = self.n
-                pos = np.empty(n, np.int64)
-                walk = np.arange(n) if self.ropes.input_ccw else (-np.arange(n)) % n
-                pos[walk] = np.arange(n)
-                v = np.unique(self.a_v)
-                c = ((pos[self.prv[v]] - pos[self.src_c[v]]) % n
-                     + (pos[self.src_w[v]] - pos[self.nxt[v]]) % n + 2)
-                qv = q[v]
-                worth = (c > 16) & (qv > 2 * np.log2(c + 2))
-                v, c, qv = v[worth], c[worth], qv[worth]
-                order = np.argsort(-(qv * c), kind="stable")
-                keep = np.cumsum(c[order]) <= _pocket_budget(n)
-                need[v[order[keep]]] = True
-            self._pockets = GK.build_pockets(self.X, self.Y, self.nxt, self.prv, self.src_c,
-                                             self.src_w, need)
-        return self._pockets
+            # first piece: [lo, hi) or [lo, M); second piece (wraps): [0, hi)
+            r1 = np.arange(na)
+            lo1 = base + lo
+            c1 = np.where(wrap, M - lo, cnt)
+            r2 = r1[wrap]
+            lo2 = base[wrap]
+            c2 = hi[wrap]
+            rows = np.concatenate([r1, r2])
+            los = np.concatenate([lo1, lo2])
+            cs = np.concatenate([c1, c2])
+            o = np.argsort(rows, kind="stable")
+            self._arc_rows = (rows[o], los[o], cs[o], target, cnt)
+        return self._arc_rows
 
     # -- record helpers ---------------------------------------------------
     def chain(self, k: int) -> tuple[int, ...]:
@@ -515,11 +503,6 @@ class _Context:
             x = int(src[x])
             out.append(x)
         return tuple(out[::-1])
-
-
-def _pocket_budget(n: int) -> int:
-    """Largest total size of the pocket envelopes kept for one polygon."""
-    return 16 * n + 4_000_000
 
 
 _CONTEXTS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
@@ -1026,19 +1009,11 @@ def _candidates(ctx: _Context, angle_tol: float, chunk: int):
     rows, lo, cnt, cw = _ss_rows(ctx)
     for a, b in _expand_rows(rows, lo, cnt, cw, chunk):
         yield "ss", a, b
-    na = ctx.a_v.shape[0]
-    if na:
-        order, ty, ids = ctx.events()
-        nx, pv = GK.sweep_init(na, ctx.a_wraps, ctx.a_sense)
-        out_s = np.empty(chunk + na + 1, np.int64)
-        out_v = np.empty(chunk + na + 1, np.int64)
-        ptr = 0
-        E = order.shape[0]
-        while ptr < E:
-            ptr, c = GK.sweep_step(order, ty, ids, ctx.a_sense, ctx.a_v, ctx.s_sense, nx, pv,
-                                   ptr, chunk, out_s, out_v)
-            if c:
-                yield "sv", out_s[:c].copy(), out_v[:c].copy()
+    if ctx.a_v.shape[0]:
+        rows, lo, cnt, target, _ = ctx.arc_rows()
+        for a, b in _expand_rows(rows, lo, cnt, target, chunk):
+            # a: arc index, b: surface -> (surface, vertex), grouped by vertex
+            yield "sv", b, ctx.a_v[a]
     if angle_tol > 0:
         d = np.stack([ctx.PX[ctx.s_q] - ctx.PX[ctx.s_h], ctx.PY[ctx.s_q] - ctx.PY[ctx.s_h]], 1)
         th = np.arctan2(d[:, 1], d[:, 0])
@@ -1177,11 +1152,11 @@ def _evaluate(ctx: _Context, gripper: Gripper, kinds: tuple, mode, a, b):
     else:
         isv = np.full(N, mode == "sv")
         GK.evaluate(ctx.X, ctx.Y, ctx.PX, ctx.PY, ctx.nxt, ctx.prv, ctx.src_c, ctx.src_w,
-                    *ctx.pockets(), ctx.rec_status,
+                    ctx.pos, ctx.rec_status,
                     ctx.s_h, ctx.s_q, ctx.s_sense, ctx.s_far, ctx.s_st, ctx.s_ek, ctx.s_ea,
                     ctx.s_eb, ctx.s_cl, a, b, isv, g.min_opening, g.max_opening,
                     g.finger_length, g.mu, sq, ex, cg[0], cg[1], ctx.radius, ctx.extent,
-                    F, IN)
+                    ctx.hull, F, IN)
         if (IN[:, GK.I_STATUS] == 2).any():
             _resolve(ctx, gripper, a, b, isv, IN)
     keep = IN[:, GK.I_STATUS] == 1
