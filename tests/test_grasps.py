@@ -280,7 +280,9 @@ def test_triangle_has_only_surface_vertex_grasps():
 
 def test_L_part_centroid_offset():
     """The vertical arm squeezed from above: the inner finger stops at the
-    reflex corner (1, 1); centre (0.5, 2.5), centroid (9.5/7, 9.5/7)."""
+    reflex corner (1, 1); centre (0.5, 2.5), centroid (9.5/7, 9.5/7).  The
+    grasp line y = 2.5 lies 2.5 - 9.5/7 = 8/7 from the centroid; the part's
+    size is the centroid's distance to (4, 0), sqrt(432.5)/7."""
     G = assert_agrees(L_PART)
     g = G[((5, 0), "edge", (4, 3), "edge")]
     assert g.kind == "squeeze" and g.approach == pytest.approx((0.0, -1.0))
@@ -288,7 +290,7 @@ def test_L_part_centroid_offset():
     assert g.depth == pytest.approx((0.0, 3.0)) and g.pose_depth == pytest.approx(3.0)
     assert g.overlap == pytest.approx(3.0)
     assert g.center == pytest.approx((0.5, 2.5))
-    assert g.centroid_offset == pytest.approx(10 / 7)
+    assert g.centroid_offset == pytest.approx(8 / math.sqrt(432.5))
     assert g.pose == pytest.approx((0.5, 1.0, -math.pi / 2, 1.0))
     assert g.closing == pytest.approx((1.0, 0.0))
     assert flat(g.contacts[0].region) == pytest.approx([0.0, 4.0, 0.0, 1.0])

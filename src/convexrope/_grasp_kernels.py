@@ -1074,7 +1074,10 @@ def _finish(F, IN, t, PX, PY, r, ux, uy, base, offb, sgn, kind, lam_lo0, lam_h0,
     F[t, F_TMAX] = tmax - ref
     F[t, F_TSTAR] = ts - ref
     F[t, F_OVERLAP] = overlap
-    coff = np.sqrt((mx - cgx) ** 2 + (my - cgy) ** 2)
+    # distance of the grasp line (through the centre, along the closing axis)
+    # from the centroid, as a fraction of the part's size R
+    coff = abs((mx - cgx) * ux + (my - cgy) * uy)
+    coff = coff / R if R > 0.0 else 0.0
     F[t, F_COFF] = coff
     margin = (max_o - width) if kind == 0 else (width - min_o)
     if margin < 0.0:
@@ -1084,7 +1087,7 @@ def _finish(F, IN, t, PX, PY, r, ux, uy, base, offb, sgn, kind, lam_lo0, lam_h0,
     gap = -overlap if overlap < 0.0 else 0.0
     fc = mu > 0.0 and (np.arctan2(gap, width) + 0.5 * misal < np.arctan(mu))
     F[t, F_FC] = 1.0 if fc else 0.0
-    q_center = 1.0 - coff / R if R > 0.0 else 1.0
+    q_center = 1.0 - coff
     if q_center < 0.0:
         q_center = 0.0
     ov = overlap if overlap > 0.0 else 0.0

@@ -144,8 +144,12 @@ line in contact: from its first contact point to ``min(pose_depth, head)``.
     with ``gap = max(0, -overlap)``; for exactly parallel contacts, ``mu > 0``
     and ``gap < mu * width``.
 ``centroid_offset``
-    Distance from the part's area centroid to ``center`` (a smaller lever
-    arm for gravity and inertial loads).
+    Distance of the grasp line (the line through ``center`` along the
+    closing axis, which joins the two contacts) from the part's area
+    centroid, divided by the part's size ``R`` (the largest distance from the
+    centroid to a vertex): the lever arm of gravity and inertial loads about
+    the grasp, so smaller is better; 0 when the line passes through the
+    centroid.
 ``width_margin``
     Stroke left to make contact: ``max_opening - width`` for a squeeze (the
     jaws must open wider than the part before closing), ``width -
@@ -157,7 +161,7 @@ line in contact: from its first contact point to ``min(pose_depth, head)``.
     A ranking in [0, 1]; every force-closure grasp ranks above every other::
 
         score = 0.5 * force_closure + 0.5 * cos(misalignment) * (q_c + q_o + q_m + q_d) / 4
-        q_c = max(0, 1 - centroid_offset / R)   # R: largest distance centroid-vertex
+        q_c = max(0, 1 - centroid_offset)        # already divided by the part size R
         q_o = max(0, overlap) / (max(0, overlap) + width)
         q_m = width_margin / (width_margin + width)      (1 if inf)
         q_d = slack / (slack + width), slack = t_max - t_min  (1 if inf)
@@ -729,7 +733,8 @@ class Grasp:
         regions at the pose (negative: the gap between them).
     force_closure : bool
     centroid_offset : float
-        Distance from the part's area centroid to ``center``.
+        Distance of the grasp line from the part's area centroid, divided
+        by the part's size (the largest centroid-vertex distance).
     width_margin : float
         Stroke left to make contact: ``max_opening - width`` for a squeeze,
         ``width - min_opening`` for an expansion (may be inf).
