@@ -18,6 +18,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from ._kernels import _crossing_first  # which of two proper crossings of a ray is first
 from ._predicates import cross_xy, dot_xy, orient_xy
 
 # --------------------------------------------------------------------------
@@ -483,19 +484,6 @@ def arc_ranges(X, Y, srt_c, srt_w, s_h, s_q, a_sense, l0, l1, u0, u1, wraps):
 # --------------------------------------------------------------------------
 
 
-@njit(cache=True, inline="always")
-def _crossing_first(ox, oy, ax, ay, bx, by, cx, cy, ex, ey):
-    """Whether the ray from o meets edge (a, b) before edge (c, e); both are
-    crossed properly and the two edges meet at most at a shared endpoint."""
-    sa = orient_xy(cx, cy, ex, ey, ax, ay)
-    sb = orient_xy(cx, cy, ex, ey, bx, by)
-    if sa * sb >= 0 and (sa != 0 or sb != 0):
-        side = sa if sa != 0 else sb
-        return side == orient_xy(cx, cy, ex, ey, ox, oy)
-    tc = orient_xy(ax, ay, bx, by, cx, cy)
-    te = orient_xy(ax, ay, bx, by, ex, ey)
-    side = tc if tc != 0 else te
-    return side != orient_xy(ax, ay, bx, by, ox, oy)
 
 
 @njit(cache=True, inline="always")
