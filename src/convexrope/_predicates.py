@@ -113,25 +113,6 @@ def orient(x, y, i, j, k):
     return diffprod_sign(x[j], x[i], y[k], y[i], y[j], y[i], x[k], x[i])
 
 
-@njit(cache=True)
-def cross4(x, y, a, b, c, d):
-    """Exact sign of cross(p_b - p_a, p_d - p_c)."""
-    return diffprod_sign(x[b], x[a], y[d], y[c], y[b], y[a], x[d], x[c])
-
-
-@njit(cache=True)
-def dot4(x, y, a, b, c, d):
-    """Exact sign of dot(p_b - p_a, p_d - p_c)."""
-    # (bx-ax)(dx-cx) + (by-ay)(dy-cy) = (bx-ax)(dx-cx) - (ay-by)(dy-cy)
-    return diffprod_sign(x[b], x[a], x[d], x[c], y[a], y[b], y[d], y[c])
-
-
-@njit(cache=True)
-def orient_pts(ax, ay, bx, by, cx, cy):
-    """Sign of orient2d for explicit coordinates."""
-    return diffprod_sign(bx, ax, cy, ay, by, ay, cx, ax)
-
-
 # Scalar forms.  Kernels call these with coordinates already loaded: numba
 # compiles helpers that take arrays much worse (measured 3-4x slower loops)
 # than helpers that take scalars.
