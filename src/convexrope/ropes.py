@@ -104,7 +104,8 @@ class Ropes:  # noqa: PLR0904
     stats : dict
         Work counters per pass (``ccw``, ``cw``, ``shadow``): ``turns``
         (calls of the paper's CCW function; the paper reports about 8n),
-        ``predicates`` (exact predicate evaluations), ``pushes`` (stack
+        ``tests`` (the other exact predicates of the patch loop, Fig. 9
+        case C), ``pushes`` (stack
         pushes), ``patches`` (path-patching iterations, Fig. 9) and
         ``pocket_edges`` (edges examined by the shadow ray shooting).
     holes_ignored : int
