@@ -1,5 +1,5 @@
 #!/usr/bin/env python
-"""Benchmark of :func:`convexrope.grasps.grasps`: time and grasps per second.
+"""Benchmark of :func:`convexrope.grasp.grasps`: time and grasps per second.
 
 Usage (from the repository root)::
 
@@ -45,7 +45,7 @@ for p in (ROOT / "src", ROOT / "tests"):
         sys.path.insert(0, str(p))
 
 import convexrope  # noqa: E402
-from convexrope.grasps import Gripper, grasps, iter_grasps  # noqa: E402
+from convexrope.grasp import Gripper, grasps, iter_grasps  # noqa: E402
 
 
 def star(n, rng):
@@ -159,7 +159,7 @@ def main(argv=None):
             tr, r = _t(convexrope.ropes, P)
             t1, G = _t(grasps, r, top=100)
             t2, _ = _t(grasps, r, top=100)
-            m = len(r.surfaces)
+            m = len(convexrope.surfaces(r))
             rate = G.total / t1 if t1 > 0 else math.inf
             rows.append((name, len(P), m, G.total, tr, t1, t2, rate))
             out.append(f"| {name} | {len(P)} | {m} | {G.total} | {fmt_t(tr)} | {fmt_t(t1)} "

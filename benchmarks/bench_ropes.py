@@ -44,8 +44,8 @@ if str(SRC) not in sys.path:
 
 import convexrope  # noqa: E402
 from convexrope import ropes  # noqa: E402
-from convexrope._predicates import orient_xy  # noqa: E402
-from convexrope._simple import find_intersection  # noqa: E402
+from convexrope.core.predicates import orient_xy  # noqa: E402
+from convexrope.core.simple import find_intersection  # noqa: E402
 
 try:
     import shapely
@@ -580,8 +580,8 @@ def section_turns(sizes, seed, log, max_trials=20):
 def _rope_pass_time(P):
     """Time of the CCW rope pass alone (internal API; None if it changed)."""
     try:
-        from convexrope import _kernels as K
-        from convexrope._validate import prepare
+        from convexrope.core import rope_pass as K
+        from convexrope.core.validate import prepare
 
         prep = prepare(P, validate=False)
         st = np.zeros(K.N_STATS, np.int64)

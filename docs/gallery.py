@@ -14,10 +14,10 @@ from pathlib import Path
 
 import convexrope
 from convexrope import io, plotting
-from convexrope._demo_parts import HOOK, YOKE
+from convexrope.examples import HOOK, YOKE
 from convexrope.cli import demo_figure
 from convexrope.examples import BRACKET, SPIRAL
-from convexrope.grasps import Gripper, grasps
+from convexrope.grasp import Gripper, grasps
 
 HERE = Path(__file__).resolve().parent
 OUT = HERE / "gallery"

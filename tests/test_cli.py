@@ -17,9 +17,9 @@ import pytest
 from click.testing import CliRunner
 
 import convexrope
-from convexrope import _json
+from convexrope.io import documents as _json
 from convexrope import io as cio
-from convexrope._demo_parts import YOKE
+from convexrope.examples import YOKE
 from convexrope.cli import PROGRESS_MIN_VERTICES, Table, main
 from convexrope.examples import BRACKET
 
@@ -349,7 +349,7 @@ def test_plot_grasps(tmp_path):
 # --------------------------------------------------------------------------
 @needs_grasps
 def test_grasps_json_table_csv():
-    from convexrope.grasps import Gripper, grasps
+    from convexrope.grasp import Gripper, grasps
 
     doc = doc_of(run("grasps", "--example", "yoke", "--json", "--top", "4"))
     (res,) = doc["results"]
@@ -367,7 +367,7 @@ def test_grasps_json_table_csv():
 
 @needs_grasps
 def test_grasps_gripper_options():
-    from convexrope.grasps import Gripper, grasps
+    from convexrope.grasp import Gripper, grasps
 
     small = doc_of(run("grasps", "--example", "yoke", "--json", "--max-opening", "20",
                        "--kind", "expansion"))
@@ -544,11 +544,11 @@ def test_mesh_json_is_a_schema_document(extra, mode, n_planes, along_axis):
 @needs_mesh
 @needs_schema
 def test_mesh_json_matches_the_library():
-    from convexrope import slicing
+    from convexrope.parts import mesh as slicing
 
     doc = doc_of(run("mesh", BRACKET_STL, "--json", "--heights", "1,4,7", "--angle-tol",
                      "0", "--max-opening", "55"))
-    from convexrope.grasps import Gripper
+    from convexrope.grasp import Gripper
 
     res = slicing.analyse_mesh(
         BRACKET_STL, slicing.parallel_planes((0, 0, 1), [1, 4, 7]), angle_tol=0.0,

@@ -1,6 +1,6 @@
-"""Tests of :mod:`convexrope.grasps`: the brute-force oracle
+"""Tests of :mod:`convexrope.grasp`: the brute-force oracle
 ``tests/naive_grasps.py`` (exact, independent of the ropes) must agree
-exactly with :func:`convexrope.grasps.grasps` on designed and random parts;
+exactly with :func:`convexrope.grasp.grasps` on designed and random parts;
 metamorphic invariances; hand-worked stability measures; the API."""
 
 import doctest
@@ -23,10 +23,10 @@ except ImportError:  # tests/ on sys.path
     import polygons
 
 import convexrope
-from convexrope import _grasp_kernels as GK
-from convexrope.grasps import Contact, Grasp, Grasps, Gripper, Surfaces, grasps, iter_grasps
+from convexrope.grasp import _kernels as GK
+from convexrope.grasp import Contact, Grasp, Grasps, Gripper, Surfaces, grasps, iter_grasps
 
-GM = sys.modules["convexrope.grasps"]  # the module (convexrope.grasps is the function)
+from convexrope.grasp import planner as GM  # noqa: E402
 FIX = polygons.FIXTURES
 
 # --------------------------------------------------------------------------
@@ -478,7 +478,7 @@ def test_surfaces_agree_with_oracle_records(seed):
     rng = random.Random(seed)
     pts = polygons.reorient(rng, (polygons.degenerate if seed % 2 else polygons.two_opt)(
         rng, rng.randint(5, 16), **({} if seed % 2 else {"size": 30})))
-    s = convexrope.ropes(pts).surfaces
+    s = convexrope.surfaces(convexrope.ropes(pts))
     mine = {(s.vertices(k), str(s.sense[k]), str(s.surface[k])) for k in range(len(s))}
     oracle = {(r["vertices"], r["sense"], r["surface"]) for r in naive_grasps.naive_records(pts)}
     assert mine == oracle
@@ -486,7 +486,7 @@ def test_surfaces_agree_with_oracle_records(seed):
 
 def test_surfaces_object():
     r = convexrope.ropes(FIG1)
-    s = r.surfaces
+    s = convexrope.surfaces(r)
     assert isinstance(s, Surfaces) and isinstance(convexrope.surfaces(r), Surfaces)
     d = s.to_dicts()
     json.dumps(d, allow_nan=False)
@@ -502,7 +502,7 @@ def test_surfaces_object():
     top = next(k for k in range(len(s)) if s.vertices(k) == (5, 3))
     assert s.depth[top].tolist() == [4.0, math.inf]
     # teeth tops on one line: each partial run ends (open) where the next begins
-    s = convexrope.ropes(rect_comb(3, h=4, base=2)).surfaces
+    s = convexrope.surfaces(convexrope.ropes(rect_comb(3, h=4, base=2)))
     runs = sorted((s.vertices(k), s.depth[k].tolist(), bool(s.open_end[k]))
                   for k in range(len(s)) if s.surface[k] == "virtual" and s.sense[k] == "cw"
                   and len(s.vertices(k)) > 2)

@@ -1,4 +1,4 @@
-"""Silhouettes from images: convexrope.images and ``convexrope image``."""
+"""Silhouettes from images: convexrope.parts.image and ``convexrope image``."""
 
 from __future__ import annotations
 
@@ -14,8 +14,8 @@ pytest.importorskip("skimage")
 shapely = pytest.importorskip("shapely")
 
 import convexrope  # noqa: E402
-from convexrope import images  # noqa: E402
-from convexrope._validate import InvalidPolygonError, prepare  # noqa: E402
+from convexrope.parts import image as images  # noqa: E402
+from convexrope.core.validate import InvalidPolygonError, prepare  # noqa: E402
 from convexrope.examples import BRACKET, SPIRAL  # noqa: E402
 
 try:
@@ -296,7 +296,7 @@ def test_json_and_figure(tmp_path):
 def _run(args):
     from click.testing import CliRunner
 
-    from convexrope.cli_parts import image_cmd
+    from convexrope.cli.parts import image_cmd
 
     return CliRunner().invoke(image_cmd, args)
 
@@ -367,7 +367,7 @@ def test_example_png():
 @pytest.mark.parametrize("name,poly,shape", CASES, ids=[c[0] for c in CASES])
 def test_to_dict_is_a_schema_document(name, poly, shape, kw):
     pytest.importorskip("jsonschema")
-    from convexrope import _json
+    from convexrope.io import documents as _json
 
     img = P.rasterize(poly, shape)
     if kw.get("threshold") is not None:  # more than two grey levels: a threshold applies

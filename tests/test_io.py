@@ -12,8 +12,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import convexrope
-from convexrope import _json, io
-from convexrope.formats import FORMATS, sniff
+from convexrope import io
+from convexrope.io import documents as _json
+from convexrope.io.formats import FORMATS, sniff
 
 DATA = Path(__file__).parent / "data"
 NOTCH = [[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [2.0, 1.0], [0.0, 4.0]]
@@ -247,7 +248,7 @@ def test_broken_fixture_error(name, line, column, offset, words):
     exc = info.value
     msg = str(exc)
     assert msg.startswith(str(DATA / name))
-    assert isinstance(exc, convexrope.InvalidPolygonError)
+    assert isinstance(exc, convexrope.ConvexRopeError)
     assert (exc.line, exc.offset) == (line, offset)
     if column is not None:
         assert exc.column == column
@@ -441,10 +442,10 @@ def test_jsonable():
 
 
 def test_ropes_document_reads_back():
-    from convexrope._demo_parts import YOKE
+    from convexrope.examples import YOKE
 
     r = convexrope.ropes(YOKE)
-    text = _json.ropes_to_json(r)
+    text = _json.to_json(r)
     doc = json.loads(text)
     res = doc["results"][0]["ropes"]
     assert res["hidden"] == r.hidden.tolist() == [8, 9]

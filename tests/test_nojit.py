@@ -18,8 +18,8 @@ def test_pure_python_path_agrees_with_oracle():
         import polygons as G
         from compare import disagreements
         import convexrope
-        from convexrope import _kernels
-        assert not hasattr(_kernels.rope_pass, "signatures")  # really not compiled
+        from convexrope.core import rope_pass as _rp
+        assert not hasattr(_rp.rope_pass, "signatures")  # really not compiled
         bad = 0
         for k in range(25):
             R = random.Random(f"nojit-{k}")

@@ -11,7 +11,7 @@ pytest.importorskip("matplotlib")
 
 import convexrope  # noqa: E402
 from convexrope import plotting  # noqa: E402
-from convexrope._demo_parts import HOOK, YOKE  # noqa: E402
+from convexrope.examples import HOOK, YOKE  # noqa: E402
 from convexrope.examples import SPIRAL  # noqa: E402
 
 HAS_GRASPS = importlib.util.find_spec("convexrope.grasps") is not None
@@ -271,7 +271,7 @@ def test_svg_and_pdf_outputs(yoke, tmp_path):
 def test_figure_computes_grasps_when_asked(yoke, tmp_path):
     fig = plotting.figure(yoke, ["grasps"], top=2, dpi=50)
     jaws = gid(fig, "jaw")
-    from convexrope.grasps import grasps
+    from convexrope.grasp import grasps
 
     gs = grasps(yoke)
     assert len(jaws) == 2 * min(2, len(gs)) and len(gs) > 0

@@ -1,4 +1,4 @@
-"""Tests for :mod:`convexrope._simple` (exact simplicity test of a ring).
+"""Tests for :mod:`convexrope.core.simple` (exact simplicity test of a ring).
 
 The oracle is an O(n^2) brute force written here with ``fractions.Fraction``
 (every float converts exactly), independent of ``_simple`` and of
@@ -23,7 +23,7 @@ import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
-from convexrope._simple import find_intersection
+from convexrope.core.simple import find_intersection
 
 SRC = Path(__file__).resolve().parents[1] / "src"
 ULP = 2.0**-53  # half the spacing of the floats in [0.5, 1)
@@ -477,7 +477,7 @@ import json, sys, types
 import numba
 import numpy as np
 assert numba.config.DISABLE_JIT
-from convexrope import _simple
+from convexrope.core import simple as _simple
 assert isinstance(_simple.find_intersection, types.FunctionType)
 out = []
 for pts in json.loads(sys.stdin.read()):

@@ -1,4 +1,4 @@
-"""3D parts through cross-sections: convexrope.slicing and ``convexrope mesh``."""
+"""3D parts through cross-sections: convexrope.parts.mesh and ``convexrope mesh``."""
 
 from __future__ import annotations
 
@@ -14,8 +14,8 @@ trimesh = pytest.importorskip("trimesh")
 pytest.importorskip("mapbox_earcut")  # trimesh's cap triangulation, for the test parts
 
 import convexrope  # noqa: E402
-from convexrope import slicing  # noqa: E402
-from convexrope._lift import clean_ring, plane_frame  # noqa: E402
+from convexrope.parts import mesh as slicing  # noqa: E402
+from convexrope.parts.frames import clean_ring, plane_frame  # noqa: E402
 
 try:
     from . import parts3d as P
@@ -26,7 +26,7 @@ GRIPPER_KW = {"min_opening": 0.5, "max_opening": 60.0}
 
 
 def _grasps_api():
-    from convexrope.grasps import Gripper, grasps
+    from convexrope.grasp import Gripper, grasps
 
     return Gripper, grasps
 
@@ -524,7 +524,7 @@ def bracket_stl(tmp_path):
 def _run(args):
     from click.testing import CliRunner
 
-    from convexrope.cli_parts import mesh_cmd
+    from convexrope.cli.parts import mesh_cmd
 
     return CliRunner().invoke(mesh_cmd, args)
 
@@ -593,7 +593,7 @@ def test_example_files_are_small_and_work():
 
 
 def _mesh_cases():
-    from convexrope.grasps import Gripper
+    from convexrope.grasp import Gripper
 
     plate = P.plate_with_slot()
     rot, _ = P.transformed(P.extruded("u_channel", 10.0), 3)
@@ -612,7 +612,7 @@ def _mesh_cases():
                                               "rotated", "skipped planes"])
 def test_to_dict_is_a_schema_document(i):
     pytest.importorskip("jsonschema")
-    from convexrope import _json
+    from convexrope.io import documents as _json
 
     _, mesh, planes, kw = _mesh_cases()[i]
     with warnings.catch_warnings():

@@ -5,6 +5,7 @@ import pytest
 import shapely
 
 import convexrope
+import convexrope.io
 from convexrope import InvalidPolygonError
 
 
@@ -93,7 +94,7 @@ def test_rope_cardioid_and_tree():
         r.rope(3, "up")
     with pytest.raises(IndexError):
         r.rope(9)
-    d = r.to_dict()
+    d = convexrope.io.to_document(r)["results"][0]["ropes"]
     assert d["ccw_shadow"]["clearance"][0] == "inf"
 
 

@@ -36,7 +36,7 @@ from fractions import Fraction
 
 import numpy as np
 
-from .ropes import Ropes
+from .core.result import Ropes
 
 
 class CertificateError(AssertionError):

@@ -47,8 +47,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._lift import _canonical_ring, _signed_area, analyse_polygon
-from ._validate import InvalidPolygonError, prepare
+from ..core.validate import prepare
+from ..errors import InvalidPolygonError
+from .frames import _canonical_ring, _signed_area, analyse_polygon
 
 __all__ = [
     "DEFAULT_ANGLE_TOL",
@@ -91,7 +92,7 @@ def _skimage():
         import skimage.measure  # noqa: F401
     except ImportError as exc:  # pragma: no cover - exercised without the extra
         raise ImportError(
-            "convexrope.images needs scikit-image: pip install 'convexrope[image]'"
+            "convexrope.parts.image needs scikit-image: pip install 'convexrope[image]'"
         ) from exc
     import skimage
 
@@ -418,7 +419,7 @@ class ImageContour:
         """JSON-ready dict (schema ``$defs/image_contour``): ``ropes`` is the
         ropes record of a ``ropes`` document, ``grasps`` the planar grasp
         records of a ``grasps`` document."""
-        from ._json import jsonable, ropes_record
+        from ..io.documents import jsonable, ropes_record
 
         return jsonable(
             {
@@ -471,8 +472,8 @@ class ImageAnalysis:
 
     def to_dict(self) -> dict:
         """The ``image`` JSON document (schema version
-        :data:`convexrope._json.SCHEMA_VERSION`, ``$defs/image_document``)."""
-        from ._json import document, jsonable
+        :data:`convexrope.io.documents.SCHEMA_VERSION`, ``$defs/image_document``)."""
+        from ..io.documents import document, jsonable
 
         return jsonable(
             document(
@@ -616,7 +617,7 @@ def figure(analysis: ImageAnalysis, *, top: int = 3, size=None, dpi=100):
     output units with y down as in the image."""
     from matplotlib.figure import Figure
 
-    from . import plotting
+    from .. import plotting
 
     h, w = analysis.shape
     s = analysis.scale

@@ -37,6 +37,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .documents import from_json, schema, to_document, to_json, validate
 from .formats import FORMATS, Format, detect, get
 from .formats._base import (
     DEFAULT_TOLERANCE,
@@ -52,6 +53,7 @@ __all__ = [
     "DEFAULT_TOLERANCE", "FORMATS", "MissingDependencyError", "ParseError", "PolygonRecord",
     "ReadResult", "UNITS", "UnknownFormatError", "dumps", "formats", "parse", "parse_scale",
     "parse_xy", "read", "read_vertices", "read_xy", "to_records", "write",
+    "from_json", "schema", "to_document", "to_json", "validate",
 ]
 
 _CLOSED_RING_FORMATS = ("geojson", "wkt", "wkb", "svg", "dxf")

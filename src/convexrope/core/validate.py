@@ -24,21 +24,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._kernels import build_internal, scan_input
-from ._predicates import orient_xy
-from ._simple import find_intersection
-
-#: Smallest magnitude a non-zero coordinate may have relative to the largest
-#: one.  Below it, products in the exact predicates could underflow.
-MIN_RELATIVE_MAGNITUDE = 2.0**-400
-
-
-class InvalidPolygonError(ValueError):
-    """The input is not a polygon the library can analyse.
-
-    The message says what is wrong and names the vertex or edge indices
-    involved, in the caller's numbering.
-    """
+from ..config import MIN_RELATIVE_MAGNITUDE
+from ..errors import InvalidPolygonError
+from ._assemble import build_internal, scan_input
+from .predicates import orient_xy
+from .simple import find_intersection
 
 
 @dataclass(frozen=True)

@@ -30,14 +30,18 @@ import traceback
 
 import click
 
-from . import __version__
-from . import io as cio
-from ._demo_parts import DEMO_PARTS
-from ._validate import InvalidPolygonError
-from .examples import EXAMPLES
-from .formats import FORMATS
-from .formats._base import MissingDependencyError, ParseError, PolygonRecord, UnknownFormatError
-from .ropes import Ropes, ropes
+from .. import io as cio
+from .._version import __version__
+from ..core import Ropes, ropes
+from ..errors import (
+    ConvexRopeError,
+    InvalidPolygonError,
+    MissingDependencyError,
+    ParseError,
+    UnknownFormatError,
+)
+from ..examples import DEMO_PARTS, EXAMPLES
+from ..io.formats import FORMATS, PolygonRecord
 
 BUILTIN = {**EXAMPLES, **DEMO_PARTS}
 
@@ -107,7 +111,7 @@ def _guard():
             traceback.print_exc()
         click.echo(f"error: {exc}", err=True)
         sys.exit(EXIT_USAGE)
-    except (InvalidPolygonError, OSError) as exc:
+    except (ConvexRopeError, OSError) as exc:
         if st.debug:
             traceback.print_exc()
         click.echo(f"error: {exc}", err=True)
@@ -233,7 +237,7 @@ def _analyse(res: cio.ReadResult, fn, label="analysing"):
 def _file_failed(file, exc, kind, as_json, **extra):
     """A whole file could not be read: say so (and print a valid document
     with one failed result under --json)."""
-    from . import _json
+    from ..io import documents as _json
 
     if _state().debug:
         traceback.print_exception(exc)
@@ -458,7 +462,7 @@ def ropes_cmd(file, fmt, scale, tolerance, flip_y, example, no_validate, as_json
     input); without FILE a built-in example part is analysed.  A file with
     several polygons gives one table (or JSON result) per polygon.
     """
-    from . import _json
+    from ..io import documents as _json
 
     _set_flags(debug, quiet)
     if as_json and as_csv:
@@ -517,7 +521,7 @@ def ropes_cmd(file, fmt, scale, tolerance, flip_y, example, no_validate, as_json
 # --------------------------------------------------------------------------
 def _grasp_api():
     try:
-        from .grasps import Gripper, grasps
+        from ..grasp.planner import Gripper, grasps
     except ImportError as exc:  # pragma: no cover - until grasps.py exists
         raise MissingDependencyError(
             f"grasp planning is not available in this installation: {exc}") from None
@@ -606,7 +610,7 @@ def grasps_cmd(file, fmt, scale, tolerance, flip_y, example, no_validate, min_op
     inside a pocket.  Contacts are real edges, virtual surfaces (two
     vertices a straight finger touches at once) or single vertices.
     """
-    from . import _json
+    from ..io import documents as _json
 
     _set_flags(debug, quiet)
     if as_json and as_csv:
@@ -725,7 +729,7 @@ def plot_cmd(file, output, kinds, vertex, polygon_index, size, dpi, labels, titl
     size_in = _parse_size(size)
     imgfmt = _image_format(output, image_format)
     with _guard():
-        from . import plotting
+        from .. import plotting
 
         kinds = plotting.expand_kinds(list(kinds) or ["polygon"])
         gripper = kw = None
@@ -779,7 +783,7 @@ def demo_figure(parts: dict, grasps_by_part: dict, dpi=100):
     (Fig. 1), a pocket vertex's ropes, free arc and shadows (Figs. 2, 4, 7),
     its CCW rope tree (Figs. 5-6) and its free arcs; for the second part (if
     any) its pocket vertex, in a tall panel on the right."""
-    from . import plotting
+    from .. import plotting
 
     plotting._mpl()  # a clear message when matplotlib is missing
     from matplotlib.figure import Figure
@@ -832,7 +836,7 @@ def demo_cmd(part_names, output, no_figure, top, as_json, indent, dpi, quiet, de
     a pocket with hidden vertices, and a hook whose tip hides part of its
     bowl.
     """
-    from . import _json
+    from ..io import documents as _json
 
     _set_flags(debug, quiet)
     names = list(part_names) or list(DEMO_PARTS)
@@ -848,7 +852,7 @@ def demo_cmd(part_names, output, no_figure, top, as_json, indent, dpi, quiet, de
             except MissingDependencyError as exc:
                 _say(f"note: no figure: {exc}")
             else:
-                from . import plotting
+                from .. import plotting
 
                 plotting.save(fig, output)
                 fig_path = output
@@ -891,7 +895,7 @@ def demo_cmd(part_names, output, no_figure, top, as_json, indent, dpi, quiet, de
 @_common
 def formats_cmd(as_json, quiet, debug) -> None:
     """What can be read and written, and what each format needs."""
-    from . import _json
+    from ..io import documents as _json
 
     _set_flags(debug, quiet)
     info = cio.formats()
@@ -967,8 +971,8 @@ if __name__ == "__main__":  # pragma: no cover
     main()
 
 
-# 3D parts and images (convexrope.slicing, convexrope.images)
-from .cli_parts import image_cmd, mesh_cmd  # noqa: E402
+# 3D parts and images (convexrope.parts.mesh, convexrope.parts.image)
+from .parts import image_cmd, mesh_cmd  # noqa: E402
 
 main.add_command(mesh_cmd)
 main.add_command(image_cmd)

@@ -9,69 +9,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._validate import InvalidPolygonError
+from ...config import DEFAULT_TOLERANCE
+from ...errors import MissingDependencyError, ParseError, UnknownFormatError
 
-#: Default flattening tolerance for curves (SVG curves and arcs, DXF bulges):
-#: the largest distance, in the file's own drawing units, between a curve and
-#: the chain of segments that replaces it.
-DEFAULT_TOLERANCE = 0.01
-
-
-class ParseError(InvalidPolygonError):
-    """A file could not be read as polygons.
-
-    The message names the file and, where it applies, the line and column
-    (or, for binary formats, the byte offset) and what was expected there.
-    The same facts are kept as attributes: ``source``, ``line``, ``column``
-    (1-based; ``None`` where they do not apply) and ``offset`` (a byte offset
-    in binary files).
-    """
-
-    def __init__(
-        self,
-        message: str,
-        *,
-        source: str | None = None,
-        line: int | None = None,
-        column: int | None = None,
-        offset: int | None = None,
-    ):
-        self.source = source
-        self.line = line
-        self.column = column
-        self.offset = offset
-        self.detail = message
-        where = []
-        if source is not None:
-            where.append(str(source))
-        if line is not None:
-            where.append(f"line {line}")
-        if column is not None:
-            where.append(f"column {column}")
-        if offset is not None:
-            where.append(f"byte {offset}")
-        super().__init__(f"{', '.join(where)}: {message}" if where else message)
-
-
-ParseError.__module__ = "convexrope.io"
-
-
-class UnknownFormatError(ValueError):
-    """A format name or file extension that no reader or writer knows.
-
-    The message lists the known formats.
-    """
-
-
-UnknownFormatError.__module__ = "convexrope.io"
-
-
-class MissingDependencyError(ImportError):
-    """A format needs an optional dependency that is not installed; the message
-    says which extra to install (e.g. ``pip install 'convexrope[svg]'``)."""
-
-
-MissingDependencyError.__module__ = "convexrope.io"
+__all__ = [
+    "DEFAULT_TOLERANCE", "MissingDependencyError", "ParseError", "UnknownFormatError",
+    "PolygonRecord", "as_vertices", "drop_repeats", "decode_text", "line_col", "fmt_num",
+]
 
 
 @dataclass

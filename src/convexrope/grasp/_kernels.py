@@ -1,4 +1,4 @@
-"""Numba kernels of the grasp planner (:mod:`convexrope.grasps`).
+"""Numba kernels of the grasp planner (:mod:`convexrope.grasp`).
 
 Every index here is the caller's vertex number.  Two coordinate sets are
 passed around: ``X, Y`` are the caller's coordinates scaled by a power of two
@@ -16,17 +16,17 @@ a reference direction.  No float angle takes part in a decision.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
-from ._kernels import _crossing_first  # which of two proper crossings of a ray is first
-from ._predicates import cross_xy, dot_xy, orient_xy
+from ..config import jit
+from ..core.predicates import cross_xy, dot_xy, orient_xy
+from ..core.shooting import crossing_first as _crossing_first
 
 # --------------------------------------------------------------------------
 # exact direction order
 # --------------------------------------------------------------------------
 
 
-@njit(cache=True, inline="always")
+@jit(inline="always")
 def _half(ax, ay, bx, by):
     """0 if the angle of b - a is in [0, pi), 1 if in [pi, 2 pi)."""
     if by > ay:
@@ -36,7 +36,7 @@ def _half(ax, ay, bx, by):
     return 1
 
 
-@njit(cache=True, inline="always")
+@jit(inline="always")
 def dir_cmp(ax, ay, bx, by, cx, cy, dx, dy):
     """Exact comparison of the angles, in [0, 2 pi), of b - a and d - c:
     -1 (first is smaller), 0 (same direction), +1."""
@@ -52,7 +52,7 @@ def dir_cmp(ax, ay, bx, by, cx, cy, dx, dy):
     return 0
 
 
-@njit(cache=True, inline="always")
+@jit(inline="always")
 def _rel_half(rax, ray, rbx, rby, ax, ay, bx, by):
     """0 if the CCW angle from direction rb - ra to b - a is in [0, pi)."""
     c = cross_xy(rax, ray, rbx, rby, ax, ay, bx, by)
@@ -65,7 +65,7 @@ def _rel_half(rax, ray, rbx, rby, ax, ay, bx, by):
     return 1
 
 
-@njit(cache=True, inline="always")
+@jit(inline="always")
 def rel_cmp(rax, ray, rbx, rby, ax, ay, bx, by, cx, cy, dx, dy):
     """Exact comparison of the CCW angles, measured from the reference
     direction rb - ra, of b - a and d - c: -1, 0, +1."""
@@ -81,7 +81,7 @@ def rel_cmp(rax, ray, rbx, rby, ax, ay, bx, by, cx, cy, dx, dy):
     return 0
 
 
-@njit(cache=True)
+@jit
 def sort_directions(fx, fy, tx, ty, rank):
     """Indices sorting the directions ``(tx - fx, ty - fy)`` by exact angle in
     [0, 2 pi), equal directions by ``rank`` (a stable bottom-up merge sort:
@@ -123,7 +123,7 @@ def sort_directions(fx, fy, tx, ty, rank):
     return a
 
 
-@njit(cache=True)
+@jit
 def direction_groups(fx, fy, tx, ty, order):
     """Group id (0, 1, ...) of each sorted position: consecutive directions
     that are exactly equal share a group."""
@@ -144,13 +144,13 @@ def direction_groups(fx, fy, tx, ty, order):
 # --------------------------------------------------------------------------
 
 
-@njit(cache=True, inline="always")
+@jit(inline="always")
 def _adjacent(a, b, n):
     d = a - b
     return d == 1 or d == -1 or d == n - 1 or d == 1 - n
 
 
-@njit(cache=True)
+@jit
 def _chain_memo(X, Y, n, visible, src):
     """For every visible x, the collinear run x, src[x], src[src[x]], ...
     along the direction x -> src[x]: its length, its last (farthest) vertex,
@@ -209,7 +209,7 @@ def _chain_memo(X, Y, n, visible, src):
     return length, last, estart, alladj
 
 
-@njit(cache=True, inline="always")
+@jit(inline="always")
 def _wedge_left(rqx, rqy, rhx, rhy, jx, jy, ax, ay, bx, by):
     """Whether the polygon's interior wedge at j (CCW from direction a - j to
     direction b - j) lies in the closed half-plane of directions left of
@@ -231,7 +231,7 @@ def _wedge_left(rqx, rqy, rhx, rhy, jx, jy, ax, ay, bx, by):
     return cross_xy(jx, jy, ax, ay, jx, jy, bx, by) > 0
 
 
-@njit(cache=True)
+@jit
 def build_surfaces(X, Y, nxt, prv, visible, src_c, src_w,
                    shv_c, she_c, shc_c, shv_w, she_w, shc_w):
     """The maximal reachable grasping surfaces of both senses.
@@ -357,7 +357,7 @@ def build_surfaces(X, Y, nxt, prv, visible, src_c, src_w,
 # --------------------------------------------------------------------------
 
 
-@njit(cache=True)
+@jit
 def vertex_arcs(X, Y, nxt, prv, visible, src_c, src_w):
     """Open arcs of *palm directions* w (from the contact toward the palm)
     for which a straight finger touches vertex v alone, locally supports the
@@ -426,7 +426,7 @@ def vertex_arcs(X, Y, nxt, prv, visible, src_c, src_w):
     return av[:k].copy(), asn[:k].copy(), l0[:k].copy(), l1[:k].copy(), u0[:k].copy(), u1[:k].copy()
 
 
-@njit(cache=True)
+@jit
 def arc_wraps(X, Y, l0, l1, u0, u1):
     """Whether each arc contains the angle 0 (its lower bound is not before
     its upper bound in absolute order)."""
@@ -438,7 +438,7 @@ def arc_wraps(X, Y, l0, l1, u0, u1):
     return out
 
 
-@njit(cache=True, inline="always")
+@jit(inline="always")
 def _count_before(X, Y, srt, s_h, s_q, fx, fy, tx, ty, strict):
     """Number of directions (s_h -> s_q over the sorted ``srt``) before
     direction (t - f): strictly before if ``strict``, else before or equal."""
@@ -455,7 +455,7 @@ def _count_before(X, Y, srt, s_h, s_q, fx, fy, tx, ty, strict):
     return a
 
 
-@njit(cache=True)
+@jit
 def arc_ranges(X, Y, srt_c, srt_w, s_h, s_q, a_sense, l0, l1, u0, u1, wraps):
     """For each vertex arc, the surfaces of the opposite sense whose palm
     direction lies strictly inside it: a cyclic range [lo, hi) of that
@@ -486,7 +486,7 @@ def arc_ranges(X, Y, srt_c, srt_w, s_h, s_q, a_sense, l0, l1, u0, u1, wraps):
 
 
 
-@njit(cache=True, inline="always")
+@jit(inline="always")
 def _hit_before(ox, oy, dqx, dqy, dhx, dhy, k1, a1x, a1y, b1x, b1y, k2, a2x, a2y, b2x, b2y):
     """Along the ray from o with direction dh - dq: whether hit 1 comes before
     hit 2 (kind 2 a vertex a, kind 3 a proper crossing of edge (a, b))."""
@@ -499,7 +499,7 @@ def _hit_before(ox, oy, dqx, dqy, dhx, dhy, k1, a1x, a1y, b1x, b1y, k2, a2x, a2y
     return _crossing_first(ox, oy, a1x, a1y, b1x, b1y, a2x, a2y, b2x, b2y)
 
 
-@njit(cache=True)
+@jit
 def _scan_chain(X, Y, nxt, v, dq, dh, first, last):
     """First hit of the ray from v (direction p_dh - p_dq) with the chain of
     edges first -> nxt[first] -> ... -> last (CCW walk).  Returns (kind, a, b):
@@ -550,7 +550,7 @@ def _scan_chain(X, Y, nxt, v, dq, dh, first, last):
 # --------------------------------------------------------------------------
 
 
-@njit(cache=True)
+@jit
 def _rel_sort(X, Y, v, ref, verts):
     """Stable merge sort of ``verts`` by the CCW angle of v -> x measured
     from v -> ref (exact)."""
@@ -594,7 +594,7 @@ def _rel_sort(X, Y, v, ref, verts):
     return a
 
 
-@njit(cache=True)
+@jit
 def _envelope(X, Y, nxt, v, ref, chain, grp_of, out_gv, out_seg, base):
     """Polar envelope, seen from v, of the chain of edges chain[i] ->
     chain[i+1]: the directions v -> (chain vertex), sorted by angle from
@@ -701,7 +701,7 @@ def _envelope(X, Y, nxt, v, ref, chain, grp_of, out_gv, out_seg, base):
     return G, init
 
 
-@njit(cache=True, inline="always")
+@jit(inline="always")
 def _nearer_pos(X, Y, nxt, v, chain, i1, i2):
     a1 = chain[i1]
     b1 = chain[i1 + 1]
@@ -710,7 +710,7 @@ def _nearer_pos(X, Y, nxt, v, chain, i1, i2):
     return _crossing_first(X[v], Y[v], X[a1], Y[a1], X[b1], Y[b1], X[a2], Y[a2], X[b2], Y[b2])
 
 
-@njit(cache=True)
+@jit
 def _heap_up_pos(X, Y, nxt, v, chain, heap, pos, k):
     while k > 0:
         p = (k - 1) >> 1
@@ -725,7 +725,7 @@ def _heap_up_pos(X, Y, nxt, v, chain, heap, pos, k):
             break
 
 
-@njit(cache=True)
+@jit
 def _heap_down_pos(X, Y, nxt, v, chain, heap, pos, k, size):
     while True:
         c = 2 * k + 1
@@ -744,7 +744,7 @@ def _heap_down_pos(X, Y, nxt, v, chain, heap, pos, k, size):
             break
 
 
-@njit(cache=True)
+@jit
 def _walk_chain(nxt, first, last, n, buf):
     k = 0
     x = first
@@ -757,14 +757,14 @@ def _walk_chain(nxt, first, last, n, buf):
     return k
 
 
-@njit(cache=True)
+@jit
 def pocket_length(nxt, first, last, pos, n):
     """Number of vertices of the chain first -> ... -> last (CCW walk), from
     the CCW positions ``pos``."""
     return (pos[last] - pos[first]) % n + 1
 
 
-@njit(cache=True)
+@jit
 def vertex_envelopes(X, Y, nxt, prv, src_c, src_w, v, chain_buf, grp_of,
                      gv0, seg0, gv1, seg1):
     """Polar envelopes (see :func:`_envelope`) of both pockets of v: pocket 0
@@ -792,7 +792,7 @@ def vertex_envelopes(X, Y, nxt, prv, src_c, src_w, v, chain_buf, grp_of,
     return out[0], out[1], out[2], out[3]
 
 
-@njit(cache=True)
+@jit
 def _pocket_query(X, Y, v, ref, dq, dh, gv, seg, G, init):
     """Nearest chain edge (start vertex) crossed by the ray from v with
     direction p_dh - p_dq, from an envelope with G groups; -2 when the
@@ -819,7 +819,7 @@ def _pocket_query(X, Y, v, ref, dq, dh, gv, seg, G, init):
     return seg[a - 1]
 
 
-@njit(cache=True)
+@jit
 def vertex_end(X, Y, nxt, prv, src_c, src_w, v, dq, dh, gv0, seg0, G0, init0,
                gv1, seg1, G1, init1):
     """Where the tip of a finger touching vertex v alone, with approach
@@ -899,7 +899,7 @@ N_I = 8
 _FILTER = 1e-12
 
 
-@njit(cache=True, inline="always")
+@jit(inline="always")
 def _le_end(X, Y, y, ek, ea, eb, o, dq, dh):
     """Exact test depth(y) <= depth of the end of a finger record whose tip
     ray starts at o with direction p_dh - p_dq (``<`` for an open end, kind
@@ -949,17 +949,17 @@ def _le_end(X, Y, y, ek, ea, eb, o, dq, dh):
     return 1 if sN * sD >= 0 else 0
 
 
-@njit(cache=True, inline="always")
+@jit(inline="always")
 def _lam(PX, PY, r, ux, uy, x):
     return (PX[x] - PX[r]) * ux + (PY[x] - PY[r]) * uy
 
 
-@njit(cache=True, inline="always")
+@jit(inline="always")
 def _off(PX, PY, r, ux, uy, x):
     return ux * (PY[x] - PY[r]) - uy * (PX[x] - PX[r])
 
 
-@njit(cache=True)
+@jit
 def _end_lam(PX, PY, r, ux, uy, o, ek, ea, eb, clear):
     """Float depth of a finger record's tip limit (inf if none)."""
     if ek == 0:
@@ -987,7 +987,7 @@ def _end_lam(PX, PY, r, ux, uy, o, ek, ea, eb, clear):
     return (hx - PX[r]) * ux + (hy - PY[r]) * uy
 
 
-@njit(cache=True)
+@jit
 def _palm_min(PX, PY, r, ux, uy, olo, ohi, f0, f1):
     """Smallest depth of the polygon inside the closed strip olo <= offset <=
     ohi (floats).  ``f0``, ``f1``: the first contacts, which lie on the strip's
@@ -1014,7 +1014,7 @@ def _palm_min(PX, PY, r, ux, uy, olo, ohi, f0, f1):
     return best
 
 
-@njit(cache=True, inline="always")
+@jit(inline="always")
 def _opening_test(w, lim, scale):
     """1 if w >= lim, 0 if w < lim, 2 if the float filter cannot tell."""
     if abs(w - lim) <= _FILTER * (scale + lim):
@@ -1022,7 +1022,7 @@ def _opening_test(w, lim, scale):
     return 1 if w >= lim else 0
 
 
-@njit(cache=True)
+@jit
 def _finish(F, IN, t, PX, PY, r, ux, uy, base, offb, sgn, kind, lam_lo0, lam_h0, lam_lo1,
             lam_h1, tmin, tmax, misal, min_o, max_o, mu, cgx, cgy, R):
     """Reported values of one feasible pair (floats only).  Depths and
@@ -1097,7 +1097,7 @@ def _finish(F, IN, t, PX, PY, r, ux, uy, base, offb, sgn, kind, lam_lo0, lam_h0,
     F[t, F_R1 + 3] = ry + hi1 * uy + o1 * ny
 
 
-@njit(cache=True)
+@jit
 def evaluate(X, Y, PX, PY, nxt, prv, src_c, src_w, pos, rec_status,
              s_h, s_q, s_sense, s_far, s_st, s_ek, s_ea, s_eb, s_cl,
              cand_s, cand_o, cand_v, min_o, max_o, flen, mu, allow_sq, allow_ex,
@@ -1288,7 +1288,7 @@ def evaluate(X, Y, PX, PY, nxt, prv, src_c, src_w, pos, rec_status,
                 tmin, tmax, 0.0, min_o, max_o, mu, cgx, cgy, R)
 
 
-@njit(cache=True)
+@jit
 def evaluate_tol(PX, PY, s_h, s_q, s_far, s_st, s_ek, s_ea, s_eb, s_cl, s_pt,
                  cand_a, cand_b, min_o, max_o, flen, mu, allow_sq, allow_ex,
                  cgx, cgy, R, F, IN):

@@ -13,6 +13,7 @@ import json
 import json.decoder
 import json.scanner
 
+from ..documents import dumps, polygons_document
 from ._base import ParseError, PolygonRecord, as_vertices, decode_text, line_col
 
 GEOJSON_GEOMETRIES = (
@@ -335,8 +336,6 @@ def _ring_list(rec, close: bool):
 
 
 def write_json(records) -> bytes:
-    from .._json import dumps, polygons_document
-
     return (dumps(polygons_document(records)) + "\n").encode()
 
 

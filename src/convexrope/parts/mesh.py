@@ -25,7 +25,7 @@ rope construction applies to it; more complex solids may be treated through
    (``trimesh.intersections.mesh_plane``) and the segments are joined into
    closed loops here (a vertex that ends one segment only, or joins more
    than two, is reported, never guessed at); the loops are expressed in
-   the plane's 2D frame (:class:`~convexrope._lift.PlaneFrame`:
+   the plane's 2D frame (:class:`~convexrope.parts.frames.PlaneFrame`:
    ``p = origin + x*u + y*v``), cleaned (vertices within ``tolerance`` of the
    segment joining their neighbours, such as the points where the plane
    crosses the diagonals of a triangulated side face, are removed), sorted
@@ -34,7 +34,7 @@ rope construction applies to it; more complex solids may be treated through
    :func:`convexrope.ropes` and :func:`convexrope.grasps`.  Holes are
    recorded (``Section.piece.holes``) but, as for any polygon here, cannot change
    what is reachable from outside within the plane.
-4. Every planar grasp is lifted back to 3D (:class:`~convexrope._lift.Grasp3D`):
+4. Every planar grasp is lifted back to 3D (:class:`~convexrope.parts.frames.Grasp3D`):
    contact points, finger points, approach and closing vectors, width, a 4x4
    gripper pose (x: closing axis, z: approach from the palm toward the part,
    y = z x x, origin midway between the finger lines where both fingers
@@ -72,7 +72,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._lift import (
+from ..core.result import Ropes
+from ..errors import InvalidPolygonError
+from .frames import (
     Grasp3D,
     PlaneFrame,
     _canonical_ring,
@@ -84,8 +86,6 @@ from ._lift import (
     lift_grasp,
     plane_frame,
 )
-from ._validate import InvalidPolygonError
-from .ropes import Ropes
 
 __all__ = [
     "DEFAULT_ANGLE_TOL",
@@ -141,7 +141,7 @@ def _trimesh():
         import trimesh
     except ImportError as exc:  # pragma: no cover - exercised without the extra
         raise ImportError(
-            "convexrope.slicing needs trimesh: pip install 'convexrope[mesh]'"
+            "convexrope.parts.mesh needs trimesh: pip install 'convexrope[mesh]'"
         ) from exc
     return trimesh
 
@@ -260,7 +260,7 @@ class Extrusion:
     Attributes
     ----------
     axis : (3,) float64
-        Unit extrusion direction (:func:`~convexrope._lift.canonical_direction`
+        Unit extrusion direction (:func:`~convexrope.parts.frames.canonical_direction`
         sign: its largest component positive).
     start, end : float
         Positions ``p . axis`` of the two caps, ``start < end``.
@@ -745,7 +745,7 @@ class Section:
     def to_dict(self) -> dict:
         """JSON-ready dict (schema ``$defs/section``): ``ropes`` is the ropes
         record of a ``ropes`` document, ``grasps`` the lifted grasps."""
-        from ._json import jsonable, ropes_record
+        from ..io.documents import jsonable, ropes_record
 
         return jsonable(
             {
@@ -808,7 +808,7 @@ class MeshAnalysis:
 
     def to_arrays(self) -> dict:
         """Numpy arrays of :attr:`grasps` (see
-        :func:`convexrope._lift.grasps3d_arrays`)."""
+        :func:`convexrope.parts.frames.grasps3d_arrays`)."""
         return grasps3d_arrays(self.grasps)
 
     def save_npz(self, path) -> None:
@@ -817,8 +817,8 @@ class MeshAnalysis:
 
     def to_dict(self) -> dict:
         """The ``mesh`` JSON document (schema version
-        :data:`convexrope._json.SCHEMA_VERSION`, ``$defs/mesh_document``)."""
-        from ._json import document, jsonable
+        :data:`convexrope.io.documents.SCHEMA_VERSION`, ``$defs/mesh_document``)."""
+        from ..io.documents import document, jsonable
 
         return jsonable(
             document(
@@ -869,7 +869,7 @@ def analyse_mesh(
     planes : ``"auto"``, a PlaneFrame, or a sequence of PlaneFrames
         ``"auto"`` uses :func:`auto_planes`; build planes with :func:`plane`
         or :func:`parallel_planes`.
-    gripper : convexrope.grasps.Gripper, optional
+    gripper : convexrope.grasp.Gripper, optional
         Units are the mesh's.
     angle_tol : float
         Parallelism tolerance in radians (default :data:`DEFAULT_ANGLE_TOL`).
@@ -890,7 +890,7 @@ def analyse_mesh(
         No plane gave any polygon that could be analysed (the message lists
         the reasons).
     """
-    from .grasps import Gripper
+    from ..grasp.planner import Gripper
 
     if name is None:
         name = os.fspath(source) if isinstance(source, (str, os.PathLike)) else "<mesh>"
@@ -986,7 +986,7 @@ def figure(analysis: MeshAnalysis, *, top: int = 3, max_sections: int = 3, size=
     from matplotlib.figure import Figure
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-    from . import plotting
+    from .. import plotting
 
     secs = list(analysis.sections[:max_sections])
     n = len(secs) + 1

@@ -1,5 +1,5 @@
 """Planar frames, and planar grasps lifted into 3D (shared by
-:mod:`convexrope.slicing` and :mod:`convexrope.images`; numpy only).
+:mod:`convexrope.parts.mesh` and :mod:`convexrope.parts.image`; numpy only).
 
 Plane frame
 -----------
@@ -230,10 +230,10 @@ def _canonical_ring(p: np.ndarray) -> np.ndarray:
 def analyse_polygon(polygon, *, gripper=None, angle_tol=0.0, kinds=("squeeze", "expansion"),
                     top=None):
     """``(ropes, grasps, dicts)`` of one planar polygon (shared with
-    :mod:`convexrope.images`)."""
-    from .grasps import Gripper
-    from .grasps import grasps as find_grasps
-    from .ropes import ropes
+    :mod:`convexrope.parts.image`)."""
+    from ..core.analysis import ropes
+    from ..grasp.planner import Gripper
+    from ..grasp.planner import grasps as find_grasps
 
     r = ropes(polygon)
     gs = find_grasps(r, gripper if gripper is not None else Gripper(),

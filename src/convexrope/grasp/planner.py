@@ -203,7 +203,7 @@ Examples
 A rectangle gives exactly its two pairs of opposite sides, each approached
 from both ends:
 
->>> from convexrope.grasps import grasps, Gripper
+>>> from convexrope.grasp import grasps, Gripper
 >>> G = grasps([(0, 0), (4, 0), (4, 2), (0, 2)])
 >>> for g in G:
 ...     print(g.kind, [c.vertices for c in g.contacts], g.approach, g.width)
@@ -258,9 +258,9 @@ from fractions import Fraction
 
 import numpy as np
 
-from . import _grasp_kernels as GK
-from .ropes import Ropes
-from .ropes import ropes as _ropes
+from ..core.analysis import ropes as _ropes
+from ..core.result import Ropes
+from . import _kernels as GK
 
 __all__ = [
     "Gripper",
@@ -1217,7 +1217,7 @@ def grasps(polygon_or_ropes, gripper: Gripper = Gripper(), *, angle_tol: float =
 
     Examples
     --------
-    >>> from convexrope.grasps import grasps
+    >>> from convexrope.grasp import grasps
     >>> G = grasps([(0, 0), (4, 0), (4, 2), (0, 2)], top=1)
     >>> len(G), G.total, G[0].width
     (1, 4, 2.0)
@@ -1268,7 +1268,7 @@ def iter_grasps(polygon_or_ropes, gripper: Gripper = Gripper(), *, angle_tol: fl
 
     Examples
     --------
-    >>> from convexrope.grasps import iter_grasps
+    >>> from convexrope.grasp import iter_grasps
     >>> sum(1 for g in iter_grasps([(0, 0), (4, 0), (4, 2), (0, 2)]) if g.width == 2)
     2
     """

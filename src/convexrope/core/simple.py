@@ -77,16 +77,16 @@ before any decision on an inconsistent status could be taken.  Whatever the
 comparator answered, the treap operations are purely structural and always
 terminate.
 
-Everything here is plain ``@njit`` code over NumPy arrays (no closures, no
-``fastmath``), and it runs unchanged as Python with ``NUMBA_DISABLE_JIT=1``.
+Everything here is plain ``@jit`` code (:func:`convexrope.config.jit`) over
+NumPy arrays (no closures, no ``fastmath``), and it runs unchanged as Python with ``NUMBA_DISABLE_JIT=1``.
 """
 
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
-from ._predicates import diffprod_sign, orient
+from ..config import jit
+from .predicates import diffprod_sign, orient
 
 # Treap priorities come from a linear congruential generator modulo 2**31
 # (glibc's constants).  All its products stay below 2**62, so the arithmetic is
@@ -129,7 +129,7 @@ _MAX_N = 2**31 - 1
 # ---------------------------------------------------------------------------
 
 
-@njit(cache=True)
+@jit
 def _lex_order(x, y):
     """Indices that sort the points lexicographically by ``(x, y)``.
 
@@ -172,7 +172,7 @@ def _lex_order(x, y):
 # ---------------------------------------------------------------------------
 
 
-@njit(cache=True)
+@jit
 def _meet_illegally(x, y, rank, n, e, f):
     """Whether edges ``e`` and ``f`` meet although a simple ring forbids it.
 
@@ -242,7 +242,7 @@ def _meet_illegally(x, y, rank, n, e, f):
 # ``root`` is a one-element array so that the helpers can update it in place.
 
 
-@njit(cache=True)
+@jit
 def _rotate_up(node, tree, root):
     """Rotate ``node`` above its parent, keeping the in-order sequence."""
     p = tree[node]["par"]
@@ -271,7 +271,7 @@ def _rotate_up(node, tree, root):
         tree[g]["hi"] = node
 
 
-@njit(cache=True)
+@jit
 def _link_and_lift(f, below, above, tree, root):
     """Finish inserting the new leaf ``f`` between ``below`` and ``above``.
 
@@ -292,7 +292,7 @@ def _link_and_lift(f, below, above, tree, root):
         _rotate_up(f, tree, root)
 
 
-@njit(cache=True)
+@jit
 def _insert(f, tree, root):
     """Insert edge ``f`` into the status by a binary search.
 
@@ -358,7 +358,7 @@ def _insert(f, tree, root):
     return -1, below, above
 
 
-@njit(cache=True)
+@jit
 def _insert_beside(anchor, f, up, tree, root):
     """Insert ``f`` as the in-order neighbour of ``anchor`` (no comparisons).
 
@@ -418,7 +418,7 @@ def _insert_beside(anchor, f, up, tree, root):
     return below, above
 
 
-@njit(cache=True)
+@jit
 def _delete(e, tree, root):
     """Remove edge ``e`` from the status (by handle, no comparisons).
 
@@ -459,7 +459,7 @@ def _delete(e, tree, root):
     return below, above
 
 
-@njit(cache=True)
+@jit
 def _replace(old, new, tree, root):
     """Put edge ``new`` into the status slot of edge ``old`` (``O(1)``).
 
@@ -508,7 +508,7 @@ def _replace(old, new, tree, root):
 # ---------------------------------------------------------------------------
 
 
-@njit(cache=True)
+@jit
 def _pair(e, f):
     """The pair ``(e, f)`` as ``(min, max)``."""
     if e < f:
@@ -516,7 +516,7 @@ def _pair(e, f):
     return f, e
 
 
-@njit(cache=True, nogil=True)
+@jit(nogil=True)
 def find_intersection(x, y):
     """Find two edges of a closed ring that meet illegally.
 

@@ -1,4 +1,9 @@
-"""The public result object of the convex rope analysis."""
+"""The result of the convex rope analysis: :class:`Ropes` and :class:`Shadow`.
+
+Typed, immutable, numpy only.  Turning a result into JSON is the business of
+:mod:`convexrope.io` (``convexrope.io.to_json(r)``); finding grasping
+surfaces on it that of :mod:`convexrope.grasp` (``convexrope.surfaces(r)``).
+"""
 
 from __future__ import annotations
 
@@ -8,18 +13,11 @@ from typing import Literal, NamedTuple
 
 import numpy as np
 
-from . import _kernels as K
-from ._validate import (
-    InvalidPolygonError,
-    Prepared,
-    _intersection_message,
-    prepare,
-    simplicity_fault,
-)
-
 Sense = Literal["ccw", "cw"]
 
-_STAT_NAMES = ("turns", "tests", "pushes", "patches", "pocket_edges")
+#: Names of the work counters of one pass, in the order of the kernels'
+#: ``stats`` array (:data:`convexrope.core.rope_pass.STAT_TURNS` ...).
+STAT_NAMES = ("turns", "tests", "pushes", "patches", "pocket_edges")
 
 
 class Shadow(NamedTuple):
@@ -212,207 +210,3 @@ class Ropes:  # noqa: PLR0904
     def hidden(self) -> np.ndarray:
         """Indices of the vertices that are not externally visible."""
         return np.flatnonzero(~self.visible)
-
-    def to_dict(self) -> dict:
-        """A JSON-ready dict (lists, floats; ``None`` for NaN/absent, ``"inf"``
-        for an infinite clearance)."""
-
-        def fl(a):
-            out = []
-            for v in np.asarray(a, dtype=float).ravel().tolist():
-                out.append(None if v != v else ("inf" if v == float("inf") else v))
-            return out
-
-        def pts(a):
-            return [None if np.isnan(p).any() else [float(p[0]), float(p[1])] for p in a]
-
-        d = {
-            "n": self.n,
-            "input_ccw": self.input_ccw,
-            "start": self.start,
-            "hull": self.hull.tolist(),
-            "hull_boundary": self.hull_boundary.tolist(),
-            "visible": self.visible.tolist(),
-            "ccw_source": self.ccw_source.tolist(),
-            "cw_source": self.cw_source.tolist(),
-            "arc_angles": [
-                None if np.isnan(a).any() else [float(a[0]), float(a[1])]
-                for a in self.arc_angles
-            ],
-        }
-        for name, sh in (("ccw_shadow", self.ccw_shadow), ("cw_shadow", self.cw_shadow)):
-            d[name] = {
-                "edge": sh.edge.tolist(),
-                "vertex": sh.vertex.tolist(),
-                "point": pts(sh.point),
-                "clearance": fl(sh.clearance),
-            }
-        d["stats"] = self.stats
-        d["holes_ignored"] = self.holes_ignored
-        return d
-
-    def to_json(self, indent: int | None = None) -> str:
-        """The result as a JSON document of the versioned schema
-        (``convexrope/schema/convexrope.schema.json``, kind ``ropes``)."""
-        from ._json import ropes_to_json
-
-        return ropes_to_json(self, indent)
-
-    @property
-    def surfaces(self):
-        """The reachable grasping surfaces (:func:`convexrope.grasps.surfaces`)."""
-        from .grasps import surfaces
-
-        return surfaces(self)
-
-
-def _stats_dict(a: np.ndarray) -> dict:
-    return {name: int(a[k]) for k, name in enumerate(_STAT_NAMES)}
-
-
-def ropes(vertices, *, validate: bool = True) -> Ropes:
-    """Convex ropes, external visibility and shadows of a simple polygon.
-
-    Parameters
-    ----------
-    vertices : array_like (n, 2), sequence of pairs, or shapely Polygon/LinearRing
-        A simple polygon, either orientation, any start vertex, open or
-        closed (a repeated first point at the end is dropped).  Of a shapely
-        Polygon only the exterior ring is used (holes cannot affect external
-        visibility; their number is kept in ``holes_ignored``).
-    validate : bool, default True
-        Check that the ring is simple (exact, O(n log n)).  With ``False``
-        that check is skipped (for trusted input); coercion, finiteness,
-        repeated vertices and orientation are always checked.
-
-    Returns
-    -------
-    Ropes
-
-    Raises
-    ------
-    InvalidPolygonError
-        If the input is not a valid simple polygon; the message names the
-        fault and the vertex or edge indices.
-
-    Examples
-    --------
-    >>> import convexrope
-    >>> r = convexrope.ropes([(0, 0), (4, 0), (4, 4), (2, 1), (0, 4)])
-    >>> r.hull.tolist(), r.visible.tolist()
-    ([0, 1, 2, 4], [True, True, True, True, True])
-    >>> r.ccw_source.tolist(), r.cw_source.tolist()
-    ([4, 0, 1, 2, 2], [1, 2, 4, 4, 0])
-    >>> float(r.ccw_shadow.clearance[3])
-    0.0
-    """
-    prep = prepare(vertices, validate=False)
-    fault = None
-    if validate and prep.n >= _PARALLEL_MIN_N:
-        # the exact simplicity sweep runs on the second core meanwhile
-        fut = _pool().submit(simplicity_fault, prep)
-        try:
-            result = _analyse(prep, threads=False)
-        except ValueError:
-            result = None
-        fault = fut.result()
-    else:
-        if validate:
-            fault = simplicity_fault(prep)
-        result = None
-        if fault is None:
-            try:
-                result = _analyse(prep)
-            except ValueError as exc:  # raised by the kernels on non-simple input
-                raise InvalidPolygonError(
-                    f"{exc}; the analysis needs a simple polygon (run with validate=True "
-                    "to find the edges that meet)"
-                ) from None
-    if fault is not None:
-        raise InvalidPolygonError(_intersection_message(prep.points, *fault))
-    if result is None:  # pragma: no cover - the kernels only fail on non-simple input
-        raise InvalidPolygonError("the analysis needs a simple polygon")
-    return result
-
-
-_POOL = None
-_PARALLEL_MIN_N = 20_000
-
-
-def _pool():
-    global _POOL
-    if _POOL is None:
-        from concurrent.futures import ThreadPoolExecutor
-
-        _POOL = ThreadPoolExecutor(max_workers=2, thread_name_prefix="convexrope")
-    return _POOL
-
-
-def _pair(f, args_a, args_b, threads):
-    """Run two independent kernel calls, on two threads when asked (the
-    kernels release the GIL)."""
-    if not threads:
-        return f(*args_a), f(*args_b)
-    fut = _pool().submit(f, *args_b)
-    ra = f(*args_a)
-    return ra, fut.result()
-
-
-def _analyse(prep: Prepared, threads: bool | None = None) -> Ropes:
-    n = prep.n
-    order = prep.order
-    if threads is None:
-        threads = n >= _PARALLEL_MIN_N
-    st_ccw = np.zeros(K.N_STATS, np.int64)
-    st_cw = np.zeros(K.N_STATS, np.int64)
-    st_sh = np.zeros(K.N_STATS, np.int64)
-    st_sh2 = np.zeros(K.N_STATS, np.int64)
-    # Sec. VI / heart.c: the CCW pass, and the CW pass as the CCW pass on the
-    # mirrored (y -> -y), reversed polygon.
-    (src_p, hull_p), (src_q, _) = _pair(
-        K.rope_pass, (prep.x, prep.y, st_ccw), (prep.xq, prep.yq, st_cw), threads
-    )
-    ccw, cw, vis, js = K.contacts(prep.x, prep.y, src_p, src_q)
-    jq = (n - js) % n
-    (kind_c, idx_c), (kind_w, idx_w) = _pair(
-        K.shoot_all,
-        (prep.x, prep.y, js, ccw[js], cw[js], st_sh),
-        (prep.xq, prep.yq, jq, (n - cw[js]) % n, (n - ccw[js]) % n, st_sh2),
-        threads,
-    )
-    P = prep.points
-    (
-        visible, ccw_source, cw_source, raw_ccw, raw_cw, arc0, arc1,
-        sh_edge, sh_vertex, sh_point, sh_clear,
-    ) = K.assemble(
-        prep.x, prep.y, np.ascontiguousarray(P[:, 0]), np.ascontiguousarray(P[:, 1]),
-        prep.inv[0], prep.inv[1], order, prep.input_ccw, ccw, cw, vis, js,
-        kind_c, idx_c, kind_w, idx_w,
-    )
-    corner = K.hull_corners(prep.x, prep.y, hull_p)
-    hb = order[hull_p]
-    shadows = [
-        Shadow(_ro(sh_edge[k]), _ro(sh_vertex[k]), _ro(sh_point[k]), _ro(sh_clear[k]))
-        for k in range(2)
-    ]
-    st_sh += st_sh2
-    stats = {"ccw": _stats_dict(st_ccw), "cw": _stats_dict(st_cw), "shadow": _stats_dict(st_sh)}
-    return Ropes(
-        vertices=prep.points,
-        n=n,
-        input_ccw=prep.input_ccw,
-        start=int(order[0]),
-        hull=_ro(hb[corner]),
-        hull_boundary=_ro(hb),
-        visible=_ro(visible),
-        ccw_source=_ro(ccw_source),
-        cw_source=_ro(cw_source),
-        raw_ccw_source=_ro(raw_ccw),
-        raw_cw_source=_ro(raw_cw),
-        arc_start=_ro(arc0),
-        arc_end=_ro(arc1),
-        ccw_shadow=shadows[0],
-        cw_shadow=shadows[1],
-        stats=stats,
-        holes_ignored=prep.holes,
-    )

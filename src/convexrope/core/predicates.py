@@ -20,7 +20,8 @@ transformations and silently breaks them.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from ..config import jit
 
 _EPS = 2.0**-53
 # Shewchuk, "Adaptive precision floating-point arithmetic and fast robust
@@ -29,7 +30,7 @@ _ERRBOUND = (3.0 + 16.0 * _EPS) * _EPS
 _SPLITTER = 2.0**27 + 1.0
 
 
-@njit(cache=True)
+@jit
 def _two_sum(a, b):
     x = a + b
     bv = x - a
@@ -37,14 +38,14 @@ def _two_sum(a, b):
     return x, (a - av) + (b - bv)
 
 
-@njit(cache=True)
+@jit
 def _split(a):
     c = _SPLITTER * a
     hi = c - (c - a)
     return hi, a - hi
 
 
-@njit(cache=True)
+@jit
 def _two_product(a, b):
     x = a * b
     ahi, alo = _split(a)
@@ -53,7 +54,7 @@ def _two_product(a, b):
     return x, alo * blo - err
 
 
-@njit(cache=True)
+@jit
 def _grow(e, m, b):
     """Add scalar ``b`` to the expansion ``e[:m]`` in place; return new length."""
     q = b
@@ -64,7 +65,7 @@ def _grow(e, m, b):
     return m + 1
 
 
-@njit(cache=True)
+@jit
 def _exact_sign(a, b, c, d, e, f, g, h):
     """Exact sign of (a-b)(c-d) - (e-f)(g-h) by expansion arithmetic."""
     buf = np.zeros(18)
@@ -93,7 +94,7 @@ def _exact_sign(a, b, c, d, e, f, g, h):
     return 0
 
 
-@njit(cache=True)
+@jit
 def diffprod_sign(a, b, c, d, e, f, g, h):
     """Exact sign of ``(a-b)*(c-d) - (e-f)*(g-h)``."""
     left = (a - b) * (c - d)
@@ -107,7 +108,7 @@ def diffprod_sign(a, b, c, d, e, f, g, h):
     return _exact_sign(a, b, c, d, e, f, g, h)
 
 
-@njit(cache=True)
+@jit
 def orient(x, y, i, j, k):
     """Sign of the turn i -> j -> k: +1 left (CCW), -1 right, 0 collinear."""
     return diffprod_sign(x[j], x[i], y[k], y[i], y[j], y[i], x[k], x[i])
@@ -118,19 +119,19 @@ def orient(x, y, i, j, k):
 # than helpers that take scalars.
 
 
-@njit(cache=True)
+@jit
 def orient_xy(ax, ay, bx, by, cx, cy):
     """Sign of the turn a -> b -> c: +1 left (CCW), -1 right, 0 collinear."""
     return diffprod_sign(bx, ax, cy, ay, by, ay, cx, ax)
 
 
-@njit(cache=True)
+@jit
 def cross_xy(ax, ay, bx, by, cx, cy, dx, dy):
     """Exact sign of cross(b - a, d - c)."""
     return diffprod_sign(bx, ax, dy, cy, by, ay, dx, cx)
 
 
-@njit(cache=True)
+@jit
 def dot_xy(ax, ay, bx, by, cx, cy, dx, dy):
     """Exact sign of dot(b - a, d - c)."""
     return diffprod_sign(bx, ax, dx, cx, ay, by, dy, cy)

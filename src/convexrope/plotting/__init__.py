@@ -74,7 +74,7 @@ def _mpl():
         import matplotlib  # noqa: F401
         from matplotlib.figure import Figure  # noqa: F401
     except ImportError:  # pragma: no cover - depends on the environment
-        from .io import MissingDependencyError
+        from ..errors import MissingDependencyError
 
         raise MissingDependencyError(
             "figures need matplotlib: pip install 'convexrope[plot]'") from None
@@ -84,7 +84,7 @@ def _mpl():
 
 
 def _as_ropes(r):
-    from .ropes import Ropes, ropes
+    from ..core import Ropes, ropes
 
     return r if isinstance(r, Ropes) else ropes(r)
 
@@ -492,7 +492,7 @@ def grasp_label(rank: int, g: dict) -> str:
 
 def plot_grasps(grasps, ax=None, *, ropes=None, top=3, labels="auto", finger_length=None,
                 distinct=False, title=None):
-    """The ``top`` best grasps (a :class:`~convexrope.grasps.Grasps` or its
+    """The ``top`` best grasps (a :class:`~convexrope.grasp.Grasps` or its
     ``to_dicts()``) drawn as parallel jaws with a palm (Fig. 1); rank 1 is
     the best.  ``ropes`` is needed when ``grasps`` is a list of dicts.  With
     ``distinct``, a grasp on the same contacts as a better one (the same
@@ -593,7 +593,7 @@ def figure(r, kinds=("polygon",), *, vertex=None, grasps=None, top=3, distinct=F
             plot_arcs(r, ax, labels=labels)
         elif kind == "grasps":
             if grasps is None:
-                from .grasps import grasps as find_grasps
+                from ..grasp.planner import grasps as find_grasps
 
                 grasps = find_grasps(r, **grasp_kw)
             plot_grasps(grasps, ax, ropes=r, top=top, labels=labels, distinct=distinct)

@@ -16,7 +16,7 @@ Polygon documents (``polygons``, ``ropes``, ``grasps``, ``demo``) hold
 
 Part documents have no ``results``:
 
-* ``mesh`` (``convexrope mesh``, :meth:`convexrope.slicing.MeshAnalysis.to_dict`):
+* ``mesh`` (``convexrope mesh``, :meth:`convexrope.parts.mesh.MeshAnalysis.to_dict`):
   ``mesh`` (source, faces, vertices, watertight, bounds, area, volume,
   units), ``mode``, ``frame_convention``, ``planes`` (each: ``label``,
   ``origin``, ``u``, ``v``, ``normal``, ``offset`` and the 4x4 plane-to-world
@@ -29,7 +29,7 @@ Part documents have no ``results``:
   closing axis, approach x closing, approach, grasp point; last row
   ``[0, 0, 0, 1]``), ``width``, 3D points and vectors, and ``grasp_2d``: the
   planar grasp record of a ``grasps`` result.
-* ``image`` (``convexrope image``, :meth:`convexrope.images.ImageAnalysis.to_dict`):
+* ``image`` (``convexrope image``, :meth:`convexrope.parts.image.ImageAnalysis.to_dict`):
   ``source``, ``shape`` ([rows, cols]), ``coordinates``, ``scale``, ``unit``,
   ``segmentation``, ``options`` (with the ``gripper``), ``warnings`` and
   ``contours`` (each: ``polygon`` in output units, ``polygon_px``,
@@ -52,7 +52,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from . import __version__
+from .._version import __version__
 
 SCHEMA_VERSION = "1.0"
 SCHEMA_FILE = "convexrope.schema.json"
@@ -208,7 +208,7 @@ def gripper_record(g) -> dict:
 
 
 def gripper_from_json(d: dict):
-    from .grasps import Gripper
+    from ..grasp.planner import Gripper
 
     return Gripper(**{k: _num(d[k]) for k in ("min_opening", "max_opening", "finger_length",
                                               "mu") if k in d})
@@ -228,13 +228,10 @@ def ropes_document(r, name: str = "polygon") -> dict:
     return document("ropes", [res])
 
 
-def ropes_to_json(r, indent: int | None = None, name: str = "polygon") -> str:
-    """``Ropes.to_json()``: the JSON text of :func:`ropes_document`."""
-    return dumps(ropes_document(r, name), indent)
 
 
 def grasps_document(gs, name: str = "polygon", options: dict | None = None) -> dict:
-    """A ``grasps`` document of one :class:`~convexrope.grasps.Grasps`."""
+    """A ``grasps`` document of one :class:`~convexrope.grasp.Grasps`."""
     r = gs.ropes
     res = result_base(name=name, vertices=r.vertices, holes=r.holes_ignored)
     res["grasps"] = grasp_records(gs)
@@ -242,10 +239,35 @@ def grasps_document(gs, name: str = "polygon", options: dict | None = None) -> d
                     options=jsonable(options or {}))
 
 
-def grasps_to_json(gs, indent: int | None = None, name: str = "polygon",
-                   options: dict | None = None) -> str:
-    """``Grasps.to_json()``: the JSON text of :func:`grasps_document`."""
-    return dumps(grasps_document(gs, name, options), indent)
+def to_document(obj, name: str = "polygon") -> dict:
+    """The document of a :class:`~convexrope.Ropes` (kind ``ropes``) or a
+    :class:`~convexrope.Grasps` (kind ``grasps``)."""
+    from ..core.result import Ropes
+    from ..grasp.planner import Grasps
+
+    if isinstance(obj, Ropes):
+        return ropes_document(obj, name)
+    if isinstance(obj, Grasps):
+        return grasps_document(obj, name)
+    raise TypeError(f"no JSON document for a {type(obj).__name__}: pass Ropes or Grasps")
+
+
+def to_json(obj, indent: int | None = None, name: str = "polygon") -> str:
+    """The JSON text of :func:`to_document`: the versioned document of a
+    :class:`~convexrope.Ropes` or :class:`~convexrope.Grasps`.
+
+    Examples
+    --------
+    >>> import json, convexrope
+    >>> from convexrope.io import to_json, from_json
+    >>> r = convexrope.ropes([(0, 0), (4, 0), (4, 4), (2, 1), (0, 4)])
+    >>> doc = json.loads(to_json(r))
+    >>> doc["kind"], doc["results"][0]["ropes"]["hull"]
+    ('ropes', [0, 1, 2, 4])
+    >>> from_json(to_json(r))[0].hull.tolist()
+    [0, 1, 2, 4]
+    """
+    return dumps(to_document(obj, name), indent)
 
 
 # --------------------------------------------------------------------------
@@ -268,13 +290,13 @@ def from_json(text_or_doc) -> list:
 
     For ``ropes``/``demo`` documents a list of :class:`~convexrope.Ropes`
     (re-analysed from the stored vertices), for ``grasps`` documents a list
-    of :class:`~convexrope.grasps.Grasps` (recomputed with the stored gripper
+    of :class:`~convexrope.grasp.Grasps` (recomputed with the stored gripper
     and options), for ``polygons`` documents a list of (n, 2) arrays.  Failed
     results give ``None`` in their place.  For ``mesh`` and ``image``
     documents a list of :class:`~convexrope.Ropes`, one per section or
     contour (its 2D ``polygon`` re-analysed; empty for a failure document).
     """
-    from .ropes import ropes
+    from ..core.analysis import ropes
 
     doc = loads(text_or_doc) if isinstance(text_or_doc, (str, bytes)) else text_or_doc
     kind = doc.get("kind")
@@ -292,7 +314,7 @@ def from_json(text_or_doc) -> list:
         if kind in ("ropes", "demo"):
             out.append(ropes(v))
         elif kind == "grasps":
-            from .grasps import grasps
+            from ..grasp.planner import grasps
 
             opts = doc.get("options") or {}
             kw = {}

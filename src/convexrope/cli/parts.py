@@ -60,7 +60,7 @@ class _JsonOut:
         self.printed = False
 
     def echo(self, doc: dict) -> None:
-        from . import _json
+        from ..io import documents as _json
 
         click.echo(_json.dumps(doc, self.indent))
         self.printed = True
@@ -68,7 +68,7 @@ class _JsonOut:
     def failed(self, exc: BaseException) -> None:
         if not self.as_json or self.printed:
             return
-        from . import _json
+        from ..io import documents as _json
 
         self.echo(_json.document(self.kind, source=self.source,
                                  error=_json.error_record(exc)))
@@ -164,7 +164,7 @@ def _output_options(f):
 
 
 def _gripper(min_opening, max_opening, finger_length, mu):
-    from .grasps import Gripper
+    from ..grasp.planner import Gripper
 
     try:
         return Gripper(min_opening=min_opening, max_opening=max_opening,
@@ -248,7 +248,7 @@ def _heights(text: str) -> list[float]:
 
 
 def mesh_table(res) -> str:
-    """Human-readable report of a :class:`~convexrope.slicing.MeshAnalysis`."""
+    """Human-readable report of a :class:`~convexrope.parts.mesh.MeshAnalysis`."""
     info = res.info
     lines = [
         f"mesh: {info['source']}: {info['faces']} faces, {info['vertices']} vertices, "
@@ -336,7 +336,7 @@ def mesh_cmd(part, origin, normal, heights, auto, tolerance, min_opening, max_op
     out = _JsonOut("mesh", part, as_json, indent)
     with _guard(debug, out):
         _need("trimesh", "mesh", "convexrope mesh")
-        from . import slicing
+        from ..parts import mesh as slicing
 
         gripper = _gripper(min_opening, max_opening, finger_length, mu)
         mesh = slicing.load_mesh(part)
@@ -390,7 +390,7 @@ def _threshold(text):
 
 
 def image_table(res) -> str:
-    """Human-readable report of an :class:`~convexrope.images.ImageAnalysis`."""
+    """Human-readable report of an :class:`~convexrope.parts.image.ImageAnalysis`."""
     seg = res.segmentation
     thr = "binary image" if seg["method"] == "binary" else (
         f"{seg['method']} threshold {_g(seg['threshold'])} of full scale")
@@ -464,7 +464,7 @@ def image_cmd(part, threshold, object_side, tolerance, scale, unit, min_area, ma
     out = _JsonOut("image", part, as_json, indent)
     with _guard(debug, out):
         _need("skimage", "image", "convexrope image")
-        from . import images
+        from ..parts import image as images
 
         gripper = _gripper(min_opening, max_opening, finger_length, mu)
         with warnings.catch_warnings():
