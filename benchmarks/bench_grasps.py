@@ -40,7 +40,7 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
-for p in (ROOT / "src", ROOT / "tests"):
+for p in (ROOT / "src", ROOT / "tests" / "support", ROOT / "tests" / "oracles"):
     if str(p) not in sys.path:
         sys.path.insert(0, str(p))
 
@@ -95,7 +95,7 @@ def gear(n, rng=None):
 
 
 def fig10(n, rng=None):
-    import polygons  # tests/polygons.py
+    import polygons  # tests/support/polygons.py
 
     teeth = max(n // 4, 1)
     facets = max(n - 6 - 2 * teeth, 2)

@@ -76,12 +76,7 @@ def jsonable(obj):
     if isinstance(obj, (int, np.integer)):
         return int(obj)
     if isinstance(obj, (float, np.floating)):
-        v = float(obj)
-        if v != v:
-            return None
-        if math.isinf(v):
-            return "inf" if v > 0 else "-inf"
-        return v
+        return number(obj)
     if obj is None or isinstance(obj, str):
         return obj
     if hasattr(obj, "tolist"):
@@ -94,7 +89,28 @@ def dumps(doc, indent: int | None = None) -> str:
     return json.dumps(jsonable(doc), indent=indent, allow_nan=False)
 
 
-def _num(v: str | float | None) -> float:
+def number(v):
+    """One number as JSON: ``None`` for NaN, ``"inf"``/``"-inf"`` for the
+    infinities, else a Python float (the only place where they are encoded).
+
+    >>> number(float("inf")), number(float("nan")), number(2)
+    ('inf', None, 2.0)
+    """
+    v = float(v)
+    if v != v:
+        return None
+    if math.isinf(v):
+        return "inf" if v > 0 else "-inf"
+    return v
+
+
+def parse_number(v: str | float | None) -> float:
+    """A number read back from JSON: the inverse of :func:`number` (the only
+    place where ``"inf"`` and ``null`` are decoded).
+
+    >>> parse_number("inf"), parse_number(None), parse_number(1)
+    (inf, nan, 1.0)
+    """
     if v is None:
         return math.nan
     if v == "inf":
@@ -102,6 +118,9 @@ def _num(v: str | float | None) -> float:
     if v == "-inf":
         return -math.inf
     return float(v)
+
+
+_num = parse_number
 
 
 # --------------------------------------------------------------------------
@@ -198,24 +217,88 @@ def polygons_document(records) -> dict:
     return document("polygons", [result_base(r) for r in records])
 
 
+_GRIPPER_FIELDS = ("min_opening", "max_opening", "finger_length", "mu")
+
+
 def gripper_record(g) -> dict:
-    return jsonable({
-        "min_opening": g.min_opening,
-        "max_opening": g.max_opening,
-        "finger_length": g.finger_length,
-        "mu": g.mu,
-    })
+    """A :class:`~convexrope.Gripper` as JSON (the only encoder of a gripper)."""
+    return {k: number(getattr(g, k)) for k in _GRIPPER_FIELDS}
 
 
-def gripper_from_json(d: dict):
+def gripper_from_record(d: dict):
+    """The :class:`~convexrope.Gripper` of :func:`gripper_record` (its only
+    decoder); absent fields take the gripper's defaults."""
     from ..grasp.planner import Gripper
 
-    return Gripper(**{k: _num(d[k]) for k in ("min_opening", "max_opening", "finger_length",
-                                              "mu") if k in d})
+    return Gripper(**{k: parse_number(d[k]) for k in _GRIPPER_FIELDS if k in d})
+
+
+gripper_from_json = gripper_from_record
+
+
+def _pair(p) -> list:
+    return [number(p[0]), number(p[1])]
+
+
+def contact_record(c) -> dict:
+    """One :class:`~convexrope.Contact` as JSON."""
+    return {
+        "vertices": [int(v) for v in c.vertices],
+        "points": [_pair(p) for p in c.points],
+        "sense": c.sense,
+        "surface": c.surface,
+        "region": [_pair(p) for p in c.region],
+    }
+
+
+def grasp_record(g) -> dict:
+    """One :class:`~convexrope.Grasp` as JSON (schema ``$defs/grasp``)."""
+    return {
+        "kind": g.kind,
+        "contacts": [contact_record(c) for c in g.contacts],
+        "approach": _pair(g.approach),
+        "closing": _pair(g.closing),
+        "width": number(g.width),
+        "center": _pair(g.center),
+        "pose": [number(v) for v in g.pose],
+        "depth": _pair(g.depth),
+        "pose_depth": number(g.pose_depth),
+        "overlap": number(g.overlap),
+        "force_closure": bool(g.force_closure),
+        "centroid_offset": number(g.centroid_offset),
+        "width_margin": number(g.width_margin),
+        "misalignment": number(g.misalignment),
+        "score": number(g.score),
+    }
 
 
 def grasp_records(gs) -> list:
-    return jsonable(gs.to_dicts())
+    """The grasps of a :class:`~convexrope.Grasps` (or any iterable of
+    :class:`~convexrope.Grasp`), best first, as JSON."""
+    return [grasp_record(g) for g in gs]
+
+
+def surface_records(s) -> list:
+    """The surfaces of a :class:`~convexrope.Surfaces` as JSON, one per surface."""
+    P = s.ropes.vertices
+    out = []
+    for k in range(len(s)):
+        vs = s.vertices(k)
+        out.append({
+            "sense": str(s.sense[k]),
+            "surface": str(s.surface[k]),
+            "head": int(s.head[k]),
+            "source": int(s.source[k]),
+            "vertices": [int(v) for v in vs],
+            "points": [_pair(P[v]) for v in vs],
+            "approach": _pair(s.approach[k]),
+            "normal": _pair(s.normal[k]),
+            "length": number(s.length[k]),
+            "clearance": number(s.clearance[k]),
+            "depth": _pair(s.depth[k]),
+            "open_end": bool(s.open_end[k]),
+        })
+    return out
 
 
 # --------------------------------------------------------------------------
@@ -324,7 +407,7 @@ def from_json(text_or_doc) -> list:
                 kw["kinds"] = tuple(opts["kinds"])
             if opts.get("top") is not None:
                 kw["top"] = int(opts["top"])
-            out.append(grasps(v, gripper_from_json(doc.get("gripper", {})), **kw))
+            out.append(grasps(v, gripper_from_record(doc.get("gripper", {})), **kw))
         else:
             out.append(v)
     return out

@@ -16,11 +16,12 @@ from click.testing import CliRunner
 
 from convexrope.cli import main
 
-GOLDEN = Path(__file__).resolve().parent / "data" / "golden"
+from paths import DATA, ROOT
+
+GOLDEN = DATA / "golden"
 sys.path.insert(0, str(GOLDEN))
 from make_golden import commands  # noqa: E402
 
-ROOT = GOLDEN.parents[2]
 
 
 @pytest.mark.parametrize(("name", "args"), commands(), ids=[c[0] for c in commands()])

@@ -1,5 +1,5 @@
 """Tests of :mod:`convexrope.grasp`: the brute-force oracle
-``tests/naive_grasps.py`` (exact, independent of the ropes) must agree
+``tests/oracles/naive_grasps.py`` (exact, independent of the ropes) must agree
 exactly with :func:`convexrope.grasp.grasps` on designed and random parts;
 metamorphic invariances; hand-worked stability measures; the API."""
 
@@ -23,6 +23,7 @@ except ImportError:  # tests/ on sys.path
     import polygons
 
 import convexrope
+from paths import DOCS
 from convexrope.grasp import _kernels as GK
 from convexrope.grasp import Contact, Grasp, Grasps, Gripper, Surfaces, grasps, iter_grasps
 
@@ -725,7 +726,7 @@ def test_doctests():
 
 
 def test_docs_page_examples():
-    path = Path(__file__).resolve().parents[1] / "docs" / "grasps.md"
+    path = DOCS / "grasps.md"
     res = doctest.testfile(str(path), module_relative=False,
                            optionflags=doctest.NORMALIZE_WHITESPACE)
     assert res.attempted >= 3 and res.failed == 0

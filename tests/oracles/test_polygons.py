@@ -1,4 +1,4 @@
-"""Sanity tests for the random polygon generators in ``tests/polygons.py``."""
+"""Sanity tests for the random polygon generators in ``tests/support/polygons.py``."""
 
 import random
 from fractions import Fraction as Fr

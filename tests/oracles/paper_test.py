@@ -2,17 +2,17 @@
 
 Peshkin and Sanderson ran their algorithm "on 25 000 randomly generated
 polygons, each having 53 or 58 sides" and found no errors.  We run the same
-number against the exact brute-force oracle (``tests/naive.py``) and compare
+number against the exact brute-force oracle (``tests/oracles/naive.py``) and compare
 every field: hull, visibility, both sources, arcs, shadow edges, hit points
 and clearances.  Each polygon is also checked in reverse order.
 
 Run from the repository root::
 
-    python tests/paper_test.py            # 25,000 polygons, both cores
-    python tests/paper_test.py --count 2000 --jobs 1
+    python tests/oracles/paper_test.py            # 25,000 polygons, both cores
+    python tests/oracles/paper_test.py --count 2000 --jobs 1
 
 Exit status 0 means zero disagreements.  CI runs 2,000 of them through
-``tests/test_paper.py``.
+``tests/core/test_paper.py``.
 """
 
 from __future__ import annotations
@@ -23,8 +23,9 @@ import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-if HERE not in sys.path:
-    sys.path.insert(0, HERE)
+for _p in (HERE, os.path.join(os.path.dirname(HERE), "support")):
+    if _p not in sys.path:
+        sys.path.insert(0, _p)
 
 
 def run_range(start: int, stop: int, seed: int = 1986) -> list[str]:

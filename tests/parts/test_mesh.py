@@ -14,6 +14,7 @@ trimesh = pytest.importorskip("trimesh")
 pytest.importorskip("mapbox_earcut")  # trimesh's cap triangulation, for the test parts
 
 import convexrope  # noqa: E402
+from paths import EXAMPLES  # noqa: E402
 from convexrope.parts import mesh as slicing  # noqa: E402
 from convexrope.parts.frames import clean_ring, plane_frame  # noqa: E402
 
@@ -576,7 +577,7 @@ def test_cli_mesh_errors(bracket_stl, tmp_path):
 
 
 def test_example_files_are_small_and_work():
-    here = os.path.join(os.path.dirname(__file__), "..", "examples")
+    here = str(EXAMPLES)
     stl = os.path.join(here, "bracket.stl")
     assert os.path.getsize(stl) < 200_000
     res = slicing.analyse_mesh(stl)

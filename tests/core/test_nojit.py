@@ -5,8 +5,7 @@ import subprocess
 import sys
 import textwrap
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-SRC = os.path.join(os.path.dirname(HERE), "src")
+from paths import SHARED, SRC
 
 
 def test_pure_python_path_agrees_with_oracle():
@@ -33,7 +32,7 @@ def test_pure_python_path_agrees_with_oracle():
         """
     )
     env = dict(os.environ, NUMBA_DISABLE_JIT="1")
-    env["PYTHONPATH"] = os.pathsep.join([HERE, SRC, env.get("PYTHONPATH", "")])
+    env["PYTHONPATH"] = os.pathsep.join([*map(str, SHARED), str(SRC), env.get("PYTHONPATH", "")])
     p = subprocess.run(
         [sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=300
     )

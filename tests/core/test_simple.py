@@ -25,7 +25,7 @@ from hypothesis import strategies as st
 
 from convexrope.core.simple import find_intersection
 
-SRC = Path(__file__).resolve().parents[1] / "src"
+from paths import SRC
 ULP = 2.0**-53  # half the spacing of the floats in [0.5, 1)
 
 

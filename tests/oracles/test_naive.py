@@ -1,4 +1,4 @@
-"""Checks of the brute-force oracle ``tests/naive.py``: hand-worked cases, an
+"""Checks of the brute-force oracle ``tests/oracles/naive.py``: hand-worked cases, an
 independent ray-casting re-implementation, a float cross-check with shapely,
 and invariance under re-indexing, reversal, mirroring, translation, scaling."""
 

@@ -16,7 +16,7 @@ from convexrope import io
 from convexrope.io import documents as _json
 from convexrope.io.formats import FORMATS, sniff
 
-DATA = Path(__file__).parent / "data"
+from paths import DATA, ROOT
 NOTCH = [[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [2.0, 1.0], [0.0, 4.0]]
 HAS_SVG = importlib.util.find_spec("defusedxml") is not None
 HAS_DXF = importlib.util.find_spec("ezdxf") is not None
@@ -516,7 +516,7 @@ def test_flip_y_mirrors_after_scaling():
 
 @needs_svg
 def test_example_svg_reads_upright_with_flip_y():
-    root = Path(__file__).resolve().parent.parent
+    root = ROOT
     v = io.read(root / "examples" / "hook.svg", flip_y=True, tolerance=0.2)[0].vertices
     assert v[0].tolist() == [0.0, 90.0]  # the shank's top, as drawn (y up in the group)
     assert v[:, 1].min() == pytest.approx(0.0, abs=0.2)

@@ -1,4 +1,4 @@
-"""CI's share of the paper's test (see ``tests/paper_test.py``)."""
+"""CI's share of the paper's test (see ``tests/oracles/paper_test.py``)."""
 
 import pytest
 from paper_test import run_range

@@ -23,8 +23,7 @@ from convexrope.examples import YOKE
 from convexrope.cli import PROGRESS_MIN_VERTICES, Table, main
 from convexrope.examples import BRACKET
 
-ROOT = Path(__file__).resolve().parent.parent
-DATA = Path(__file__).parent / "data"
+from paths import DATA, ROOT
 NOTCH = [[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [2.0, 1.0], [0.0, 4.0]]
 HAS_GRASPS = importlib.util.find_spec("convexrope.grasps") is not None
 HAS_PLOT = importlib.util.find_spec("matplotlib") is not None

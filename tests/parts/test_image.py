@@ -14,6 +14,7 @@ pytest.importorskip("skimage")
 shapely = pytest.importorskip("shapely")
 
 import convexrope  # noqa: E402
+from paths import EXAMPLES  # noqa: E402
 from convexrope.parts import image as images  # noqa: E402
 from convexrope.core.validate import InvalidPolygonError, prepare  # noqa: E402
 from convexrope.examples import BRACKET, SPIRAL  # noqa: E402
@@ -344,7 +345,7 @@ def test_cli_image_errors(tmp_path, bracket_png):
 
 
 def test_example_png():
-    here = os.path.join(os.path.dirname(__file__), "..", "examples", "bracket.png")
+    here = str(EXAMPLES / "bracket.png")
     assert os.path.getsize(here) < 200_000
     res = images.analyse_image(here, scale=0.2, unit="mm")
     (c,) = res.contours
