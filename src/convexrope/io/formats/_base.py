@@ -15,6 +15,7 @@ from ...errors import MissingDependencyError, ParseError, UnknownFormatError
 __all__ = [
     "DEFAULT_TOLERANCE", "MissingDependencyError", "ParseError", "UnknownFormatError",
     "PolygonRecord", "as_vertices", "drop_repeats", "decode_text", "line_col", "fmt_num",
+    "holes_note",
 ]
 
 
@@ -113,3 +114,14 @@ def fmt_num(v: float) -> str:
     if v.is_integer() and abs(v) < 1e16:
         return str(int(v))
     return repr(v)
+
+
+def holes_note(name: str, holes: int) -> str:
+    """The note a reader gives for a polygon whose ``holes`` interior rings it
+    read and ignored.
+
+    >>> holes_note("a.wkt: polygon 0", 2)[:38]
+    'a.wkt: polygon 0: 2 holes ignored: hol'
+    """
+    return (f"{name}: {holes} hole{'s' if holes > 1 else ''} ignored: holes cannot change "
+            "what is visible or reachable from outside")

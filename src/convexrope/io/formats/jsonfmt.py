@@ -14,7 +14,7 @@ import json.decoder
 import json.scanner
 
 from ..documents import dumps, polygons_document
-from ._base import ParseError, PolygonRecord, as_vertices, decode_text, line_col
+from ._base import ParseError, PolygonRecord, as_vertices, decode_text, holes_note, line_col
 
 GEOJSON_GEOMETRIES = (
     "Point", "MultiPoint", "LineString", "MultiLineString", "Polygon", "MultiPolygon",
@@ -22,7 +22,6 @@ GEOJSON_GEOMETRIES = (
 )
 GEOJSON_TYPES = (*GEOJSON_GEOMETRIES, "Feature", "FeatureCollection")
 
-_HOLES_NOTE = "ignored: holes cannot change what is visible or reachable from outside"
 
 
 class _PList(list):
@@ -99,7 +98,7 @@ class _Walker:
             holes=holes, properties=props or {},
         ))
         if holes:
-            self.notes.append(f"{name}: {holes} hole{'s' if holes > 1 else ''} {_HOLES_NOTE}")
+            self.notes.append(holes_note(name, holes))
 
     def add_error(self, name, exc, props=None):
         self.records.append(PolygonRecord(

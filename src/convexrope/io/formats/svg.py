@@ -31,6 +31,7 @@ from ._base import (
     decode_text,
     drop_repeats,
     fmt_num,
+    holes_note,
 )
 
 _SKIP = {"defs", "clipPath", "mask", "symbol", "pattern", "marker", "metadata", "title",
@@ -40,7 +41,6 @@ _SHAPES = {"path", "polygon", "polyline", "rect"}
 _NUM = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
 _UNITS = {"": 1.0, "px": 1.0, "in": 96.0, "cm": 96.0 / 2.54, "mm": 96.0 / 25.4,
           "pt": 96.0 / 72.0, "pc": 16.0, "q": 96.0 / 101.6}
-_HOLES_NOTE = "ignored: holes cannot change what is visible or reachable from outside"
 
 Matrix = tuple[float, float, float, float, float, float]
 IDENTITY: Matrix = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
@@ -589,8 +589,7 @@ def parse_svg(text: str, source: str = "<input>", tolerance: float = 0.01):
                                              index=len(records), holes=holes[k],
                                              properties=pr))
                 if holes[k]:
-                    notes.append(f"{name}: {holes[k]} hole{'s' if holes[k] > 1 else ''} "
-                                 f"{_HOLES_NOTE}")
+                    notes.append(holes_note(name, holes[k]))
             return
         for child in node.children:
             visit(child, m2)

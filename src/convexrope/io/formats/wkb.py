@@ -12,12 +12,11 @@ from __future__ import annotations
 import re
 import struct
 
-from ._base import ParseError, PolygonRecord, as_vertices, decode_text
+from ._base import ParseError, PolygonRecord, as_vertices, decode_text, holes_note
 
 _NAMES = {1: "Point", 2: "LineString", 3: "Polygon", 4: "MultiPoint", 5: "MultiLineString",
           6: "MultiPolygon", 7: "GeometryCollection"}
 _HEX = re.compile(rb"^[\s0-9A-Fa-f]+$")
-_HOLES_NOTE = "ignored: holes cannot change what is visible or reachable from outside"
 
 
 class _Bad(Exception):
@@ -107,8 +106,7 @@ class _Out:
                                               source=self.source, index=len(self.records),
                                               holes=holes, properties=props))
             if holes:
-                self.notes.append(f"{name}: {holes} hole{'s' if holes > 1 else ''} "
-                                  f"{_HOLES_NOTE}")
+                self.notes.append(holes_note(name, holes))
         elif base in (6, 7):
             label = "part" if base == 6 else "member"
             for k, sub in enumerate(body):

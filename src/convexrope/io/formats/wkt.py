@@ -10,7 +10,15 @@ from __future__ import annotations
 
 import re
 
-from ._base import ParseError, PolygonRecord, as_vertices, decode_text, fmt_num, line_col
+from ._base import (
+    ParseError,
+    PolygonRecord,
+    as_vertices,
+    decode_text,
+    fmt_num,
+    holes_note,
+    line_col,
+)
 
 _TOKEN = re.compile(
     r"(?P<ws>\s+)|(?P<num>[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)|(?P<word>[A-Za-z_]+)"
@@ -19,7 +27,6 @@ _TOKEN = re.compile(
 _TYPES = ("POINT", "LINESTRING", "POLYGON", "MULTIPOINT", "MULTILINESTRING", "MULTIPOLYGON",
           "GEOMETRYCOLLECTION", "TRIANGLE", "TIN", "POLYHEDRALSURFACE", "CIRCULARSTRING",
           "COMPOUNDCURVE", "CURVEPOLYGON", "MULTICURVE", "MULTISURFACE", "LINEARRING")
-_HOLES_NOTE = "ignored: holes cannot change what is visible or reachable from outside"
 
 
 class _Lexer:
@@ -206,7 +213,7 @@ class _Parser:
                                           index=len(self.records), holes=holes,
                                           properties=props))
         if holes:
-            self.notes.append(f"{name}: {holes} hole{'s' if holes > 1 else ''} {_HOLES_NOTE}")
+            self.notes.append(holes_note(name, holes))
 
 
 def parse_wkt(text: str, source: str = "<input>"):
