@@ -78,7 +78,8 @@ comparator answered, the treap operations are purely structural and always
 terminate.
 
 Everything here is plain ``@jit`` code (:func:`convexrope.config.jit`) over
-NumPy arrays (no closures, no ``fastmath``), and it runs unchanged as Python with ``NUMBA_DISABLE_JIT=1``.
+NumPy arrays (no closures, no ``fastmath``), and it runs unchanged as Python
+with ``NUMBA_DISABLE_JIT=1``.
 """
 
 from __future__ import annotations

@@ -23,6 +23,7 @@ from __future__ import annotations
 import math
 import re
 
+from ...core.rings import point_in_ring
 from ._base import (
     MissingDependencyError,
     ParseError,
@@ -471,20 +472,6 @@ def _hidden(node: _Node) -> bool:
     return bool(re.search(r"(^|;)\s*display\s*:\s*none", style))
 
 
-def _point_in(pt, ring) -> bool:
-    x, y = pt
-    inside = False
-    n = len(ring)
-    for k in range(n):
-        x0, y0 = ring[k]
-        x1, y1 = ring[(k + 1) % n]
-        if (y0 > y) != (y1 > y):
-            xc = x0 + (y - y0) * (x1 - x0) / (y1 - y0)
-            if xc > x:
-                inside = not inside
-    return inside
-
-
 def _rect_path(x, y, w, h, rx, ry) -> str:
     if rx == 0 or ry == 0:
         return f"M{x},{y} H{x + w} V{y + h} H{x} Z"
@@ -572,12 +559,12 @@ def parse_svg(text: str, source: str = "<input>", tolerance: float = 0.01):
                              "points skipped")
             # Subpaths inside another subpath of the same element are holes.
             outer = [k for k, r in enumerate(rings)
-                     if not any(_point_in(r[0], s) for q, s in enumerate(rings) if q != k)]
+                     if not any(point_in_ring(r[0], s) for q, s in enumerate(rings) if q != k)]
             holes = {k: 0 for k in outer}
             for k, r in enumerate(rings):
                 if k in holes:
                     continue
-                host = next((q for q in outer if _point_in(r[0], rings[q])), None)
+                host = next((q for q in outer if point_in_ring(r[0], rings[q])), None)
                 if host is not None:
                     holes[host] += 1
             for part, k in enumerate(outer):
