@@ -15,7 +15,7 @@ from pathlib import Path
 import convexrope
 from convexrope import io, plotting
 from convexrope.examples import HOOK, YOKE
-from convexrope.cli import demo_figure
+from convexrope.plotting import demo_figure
 from convexrope.examples import BRACKET, SPIRAL
 from convexrope.grasp import Gripper, grasps
 

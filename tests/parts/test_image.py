@@ -13,11 +13,12 @@ import pytest
 pytest.importorskip("skimage")
 shapely = pytest.importorskip("shapely")
 
-import convexrope  # noqa: E402
 from paths import EXAMPLES  # noqa: E402
-from convexrope.parts import image as images  # noqa: E402
+
+import convexrope  # noqa: E402
 from convexrope.core.validate import InvalidPolygonError, prepare  # noqa: E402
 from convexrope.examples import BRACKET, SPIRAL  # noqa: E402
+from convexrope.parts import image as images  # noqa: E402
 
 try:
     from . import parts3d as P
@@ -278,7 +279,9 @@ def test_json_and_figure(tmp_path):
     (c,) = d["contours"]
     assert len(c["grasps"]) == 3 and c["visible"] == list(range(len(c["polygon"])))
     assert "y down" in d["coordinates"]
-    fig = images.figure(res, top=2)
+    from convexrope import plotting
+
+    fig = plotting.image_figure(res, top=2)
     (ax,) = fig.get_axes()
     gids = [a.get_gid() for a in ax.get_children()]
     assert "image" in gids and "polygon" in gids

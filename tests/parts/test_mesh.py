@@ -13,8 +13,9 @@ import pytest
 trimesh = pytest.importorskip("trimesh")
 pytest.importorskip("mapbox_earcut")  # trimesh's cap triangulation, for the test parts
 
-import convexrope  # noqa: E402
 from paths import EXAMPLES  # noqa: E402
+
+import convexrope  # noqa: E402
 from convexrope.parts import mesh as slicing  # noqa: E402
 from convexrope.parts.frames import clean_ring, plane_frame  # noqa: E402
 
@@ -501,7 +502,9 @@ def test_section_figure(tmp_path):
     pytest.importorskip("matplotlib")
     Gripper, _ = _grasps_api()
     res = slicing.analyse_mesh(P.extruded("l_bracket", 10.0), gripper=Gripper(max_opening=50))
-    fig = slicing.figure(res, top=2)
+    from convexrope import plotting
+
+    fig = plotting.mesh_figure(res, top=2)
     axes = fig.get_axes()
     assert len(axes) == 2 and axes[1].name == "3d"
     gids = {a.get_gid() for a in axes[1].get_children()}

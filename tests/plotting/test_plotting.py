@@ -1,5 +1,6 @@
 """The paper's figures: every kind is rendered and the picture itself checked."""
 
+import dataclasses
 import importlib.util
 import io
 import math
@@ -11,11 +12,15 @@ pytest.importorskip("matplotlib")
 
 import convexrope  # noqa: E402
 from convexrope import plotting  # noqa: E402
-from convexrope.examples import HOOK, YOKE  # noqa: E402
-from convexrope.examples import SPIRAL  # noqa: E402
+from convexrope.examples import (  # noqa: E402
+    HOOK,
+    SPIRAL,  # noqa: E402
+    YOKE,
+)
+from convexrope.grasp import Contact, Grasp  # noqa: E402
 
-HAS_GRASPS = importlib.util.find_spec("convexrope.grasps") is not None
-needs_grasps = pytest.mark.skipif(not HAS_GRASPS, reason="convexrope.grasps not present")
+HAS_GRASPS = importlib.util.find_spec("convexrope.grasp") is not None
+needs_grasps = pytest.mark.skipif(not HAS_GRASPS, reason="convexrope.grasp not present")
 
 
 def gid(obj, name):
@@ -156,18 +161,19 @@ def test_arcs_panel_one_wedge_per_visible_vertex(yoke):
 
 
 def fake_grasps():
-    """Two grasps in the dict form of Grasps.to_dicts(), for the drawing alone:
-    a squeeze on the lugs (jaws at x = 0 and 80) and an expansion in the slot
-    (jaws at x = 34 and 42), both coming down from above."""
+    """Two grasps built by hand, for the drawing alone: a squeeze on the lugs
+    (jaws at x = 0 and 80) and an expansion in the slot (jaws at x = 34 and
+    42), both coming down from above."""
+    def contact(vs, sense):
+        pts = tuple(tuple(p) for p in YOKE[vs].tolist())
+        return Contact(tuple(vs), pts, sense, "virtual", (pts[0], pts[-1]))
+
     def g(kind, a, b, pose, width):
-        return {"kind": kind, "approach": [0, -1], "closing": [1, 0], "width": width,
-                "center": pose, "pose": [*pose, -math.pi / 2, width], "depth": [0, 10],
-                "pose_depth": 0, "overlap": 20, "force_closure": True, "centroid_offset": 0,
-                "width_margin": 1, "misalignment": 0, "score": 1,
-                "contacts": [{"vertices": a, "points": YOKE[a].tolist(), "sense": "ccw",
-                              "surface": "virtual"},
-                             {"vertices": b, "points": YOKE[b].tolist(), "sense": "cw",
-                              "surface": "virtual"}]}
+        return Grasp(kind=kind, contacts=(contact(a, "ccw"), contact(b, "cw")),
+                     approach=(0.0, -1.0), closing=(1.0, 0.0), width=float(width),
+                     center=tuple(pose), pose=(*pose, -math.pi / 2, width), depth=(0.0, 10.0),
+                     pose_depth=0.0, overlap=20.0, force_closure=True, centroid_offset=0.0,
+                     width_margin=1.0, misalignment=0.0, score=1.0)
     return [g("squeeze", [13, 15], [2, 4], [40, 8], 80),
             g("expansion", [10, 11], [6, 7], [38, 12], 8)]
 
@@ -203,8 +209,8 @@ def test_grasps_panel_draws_jaws_palm_contacts_best_first(yoke):
 
 def test_distinct_grasps_drop_the_mirror_approach():
     a, b = fake_grasps()
-    mirror = dict(a, approach=[0, 1], closing=[-1, 0],
-                  contacts=[a["contacts"][1], a["contacts"][0]])
+    mirror = dataclasses.replace(a, approach=(0.0, 1.0), closing=(-1.0, 0.0),
+                                 contacts=(a.contacts[1], a.contacts[0]))
     assert plotting.distinct_grasps([a, mirror, b]) == [a, b]
 
 
@@ -278,3 +284,19 @@ def test_figure_computes_grasps_when_asked(yoke, tmp_path):
     plotting.save(fig, tmp_path / "g.png")
     w, h, rgb = png_info((tmp_path / "g.png").read_bytes())
     assert count_color(rgb, plotting.COLORS["grasps"][0], tol=60) > 20
+
+
+@needs_grasps
+def test_demo_figure_panels_of_two_parts(tmp_path):
+    from convexrope.grasp import grasps
+
+    rs = {"yoke": convexrope.ropes(YOKE), "hook": convexrope.ropes(HOOK)}
+    gs = {n: grasps(r, top=5) for n, r in rs.items()}
+    fig = plotting.demo_figure(rs, gs, dpi=40)
+    axes = fig.get_axes()
+    assert len(axes) == 5
+    assert axes[0].get_title().startswith("yoke: best grasps")
+    assert axes[-1].get_title().startswith("hook: vertex")
+    assert gid(axes[0], "jaw") and gid(axes[2], "tree-ccw") and gid(axes[-1], "rope-ccw")
+    plotting.save(fig, tmp_path / "d.png")
+    assert (tmp_path / "d.png").read_bytes()[:4] == b"\x89PNG"

@@ -60,7 +60,6 @@ __all__ = [
     "ImageWarning",
     "Piece",
     "analyse_image",
-    "figure",
     "outer_contours",
     "read_image",
     "simplify",
@@ -607,64 +606,10 @@ def analyse_image(
                          tuple(msgs), opts)
 
 
-# -- figure --------------------------------------------------------------
+def figure(analysis: ImageAnalysis, **kw):
+    """Transitional name of :func:`convexrope.plotting.image_figure` (for the
+    command line until it calls that; not exported).  Figures belong to
+    :mod:`convexrope.plotting`, which this module never imports at import time."""
+    from ..plotting import image_figure
 
-
-def figure(analysis: ImageAnalysis, *, top: int = 3, size=None, dpi=100):
-    """A matplotlib Figure: the image with each contour's polygon, its visible
-    vertices (hidden ones as crosses) and the best ``top`` grasps of every
-    contour overlaid (drawn by :func:`convexrope.plotting.draw_grasp`), in
-    output units with y down as in the image."""
-    from matplotlib.figure import Figure
-
-    from .. import plotting
-
-    h, w = analysis.shape
-    s = analysis.scale
-    if size is None:
-        asp = h / max(w, 1)
-        size = (7.0, max(3.5, min(10.0, 7.0 * asp)) + 0.8)
-    fig = Figure(figsize=size, dpi=dpi, layout="constrained")
-    ax = fig.add_subplot(1, 1, 1)
-    img = analysis.image
-    ext = (-0.5 * s, (w - 0.5) * s, (h - 0.5) * s, -0.5 * s)
-    # the picture is shown faded, so that the overlays stay readable
-    if img.ndim == 2 or (img.ndim == 3 and img.shape[2] == 1):
-        ax.imshow(np.asarray(img).reshape(h, w), cmap="gray", extent=ext, interpolation="nearest",
-                  alpha=0.45, gid="image")
-    else:
-        ax.imshow(img, extent=ext, interpolation="nearest", alpha=0.45, gid="image")
-    corners = [np.array([[ext[0], ext[2]], [ext[1], ext[3]]])]
-    pal = plotting.COLORS["grasps"]
-    rank = 0
-    for c in analysis.contours:
-        p = np.vstack([c.polygon, c.polygon[:1]])
-        ax.plot(p[:, 0], p[:, 1], color="#0072B2", lw=1.2, gid="polygon")
-        vis = c.ropes.visible
-        ax.scatter(c.polygon[vis, 0], c.polygon[vis, 1], s=10, color="#0072B2", zorder=5,
-                   gid="visible")
-        if (~vis).any():
-            ax.scatter(c.polygon[~vis, 0], c.polygon[~vis, 1], s=18, marker="x",
-                       color="#D55E00", zorder=5, gid="hidden")
-        fl = getattr(getattr(c.grasps, "gripper", None), "finger_length", math.inf)
-        for g in c.grasp_dicts[:top]:
-            rank += 1
-            corners.append(plotting.draw_grasp(
-                ax, c.ropes, g, pal[(rank - 1) % len(pal)], rank=rank, finger_length=fl,
-                label=plotting.grasp_label(rank, g)))
-    allc = np.vstack(corners)
-    lo, hi = allc.min(axis=0), allc.max(axis=0)
-    pad = 0.02 * float((hi - lo).max())
-    ax.set_xlim(lo[0] - pad, hi[0] + pad)
-    ax.set_ylim(hi[1] + pad, lo[1] - pad)  # y down, as in the image
-    ax.set_aspect("equal")
-    u = analysis.unit
-    ax.set_xlabel(f"x ({u}) = column" + ("" if s == 1 else f" x {s:g}"))
-    ax.set_ylabel(f"y ({u}) = row, down" + ("" if s == 1 else f" x {s:g}"))
-    ax.set_title(f"{os.path.basename(analysis.source)}: {len(analysis.contours)} contour(s)",
-                 fontsize=9)
-    handles, labels = ax.get_legend_handles_labels()
-    if handles:
-        fig.legend(handles, labels, loc="outside lower center", fontsize=7,
-                   ncols=min(2, len(handles)))
-    return fig
+    return image_figure(analysis, **kw)

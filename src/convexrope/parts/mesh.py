@@ -65,7 +65,6 @@ Example (needs the ``mesh`` extra)::
 from __future__ import annotations
 
 import functools
-import math
 import os
 import warnings
 from dataclasses import dataclass, field
@@ -75,7 +74,6 @@ import numpy as np
 from ..core.result import Ropes
 from ..errors import InvalidPolygonError
 from .frames import (
-    Grasp3D,
     PlaneFrame,
     _canonical_ring,
     _signed_area,
@@ -103,7 +101,6 @@ __all__ = [
     "auto_planes",
     "cut",
     "detect_extrusions",
-    "figure",
     "load_mesh",
     "parallel_planes",
     "plane",
@@ -951,95 +948,10 @@ def analyse_mesh(
     )
 
 
-# -- figures -------------------------------------------------------------
+def figure(analysis: MeshAnalysis, **kw):
+    """Transitional name of :func:`convexrope.plotting.mesh_figure` (for the
+    command line until it calls that; not exported).  Figures belong to
+    :mod:`convexrope.plotting`, which this module never imports at import time."""
+    from ..plotting import mesh_figure
 
-
-def _num_or_inf(v) -> float:
-    if isinstance(v, str):
-        return math.inf if v == "inf" else float(v)
-    return float(v)
-
-
-
-def _jaw_segments(g: Grasp3D, polygon_3d: np.ndarray, finger_length: float, margin: float):
-    """3D polylines of the two fingers and the palm of a lifted grasp: the
-    fingers run from the tips (at the pose depth) back along the approach by
-    the finger length, or, for unlimited fingers, to ``margin`` behind the
-    section polygon; the palm joins their bases."""
-    tips = g.tips
-    if math.isfinite(finger_length):
-        back = finger_length
-    else:
-        back = float((tips[0] @ g.approach) - (polygon_3d @ g.approach).min()) + margin
-    bases = tips - back * g.approach
-    fingers = [np.array([tips[k], bases[k]]) for k in range(2)]
-    palm = np.array([bases[0], bases[1]])
-    return fingers, palm
-
-
-def figure(analysis: MeshAnalysis, *, top: int = 3, max_sections: int = 3, size=None, dpi=100):
-    """A matplotlib Figure: one panel per section (up to ``max_sections``)
-    with its best ``top`` grasps (:func:`convexrope.plotting.plot_grasps`),
-    and a 3D view of the mesh, the section polygons and the best ``top``
-    grasps overall (fingers drawn from the finger points back along the
-    approach, the palm joining their bases)."""
-    from matplotlib.figure import Figure
-    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
-
-    from .. import plotting
-
-    secs = list(analysis.sections[:max_sections])
-    n = len(secs) + 1
-    if size is None:
-        size = (4.8 * n, 5.4)
-    fig = Figure(figsize=size, dpi=dpi, layout="constrained")
-    for k, s in enumerate(secs):
-        ax = fig.add_subplot(1, n, k + 1)
-        plotting.plot_grasps(
-            s.grasps, ax, ropes=s.ropes, top=top,
-            title=f"section {s.index}: {s.plane.label or s.plane.describe()}, "
-                  f"piece {s.piece.piece}",
-        )
-        ax.title.set_fontsize(8)
-    ax3 = fig.add_subplot(1, n, n, projection="3d")
-    mesh = analysis.mesh
-    tri = np.asarray(mesh.triangles)
-    many = len(tri) > 4000
-    coll = Poly3DCollection(tri, facecolor="#bbbbbb", edgecolor="none" if many else "#aaaaaa",
-                            linewidths=0.15, alpha=0.2)
-    coll.set_gid("mesh")
-    ax3.add_collection3d(coll)
-    for s in analysis.sections:
-        p = s.piece.polygon_3d
-        p = np.vstack([p, p[:1]])
-        ax3.plot(p[:, 0], p[:, 1], p[:, 2], color="#222222", lw=1.6, gid="section")
-    lo, hi = mesh.bounds
-    margin = 0.08 * float(np.linalg.norm(hi - lo))
-    fl = _num_or_inf(analysis.options["gripper"]["finger_length"])
-    pal = plotting.COLORS["grasps"]
-    for r, g in enumerate(analysis.grasps[:top]):
-        col = pal[r % len(pal)]
-        fingers, palm = _jaw_segments(g, analysis.sections[g.section].piece.polygon_3d, fl,
-                                      margin)
-        for f in fingers:
-            ax3.plot(f[:, 0], f[:, 1], f[:, 2], color=col, lw=3, gid="jaw")
-        ax3.plot(palm[:, 0], palm[:, 1], palm[:, 2], color=col, lw=3, gid="palm",
-                 label=f"#{r + 1} {g.kind}, width {g.width:.3g}")
-        fp = g.finger_points
-        ax3.scatter(fp[:, 0], fp[:, 1], fp[:, 2], color=col, edgecolor="black", s=30,
-                    gid="contact", depthshade=False)
-    ext = np.array([lo, hi])
-    ctr = ext.mean(axis=0)
-    half = 0.5 * float((hi - lo).max()) * 1.15 or 1.0
-    ax3.set_xlim(ctr[0] - half, ctr[0] + half)
-    ax3.set_ylim(ctr[1] - half, ctr[1] + half)
-    ax3.set_zlim(ctr[2] - half, ctr[2] + half)
-    ax3.set_box_aspect((1, 1, 1))
-    ax3.set_xlabel("x")
-    ax3.set_ylabel("y")
-    ax3.set_zlabel("z")
-    ax3.set_title(f"{os.path.basename(str(analysis.info['source']))}: {analysis.mode}",
-                  fontsize=9)
-    if analysis.grasps:
-        ax3.legend(loc="upper left", fontsize=7)
-    return fig
+    return mesh_figure(analysis, **kw)
