@@ -14,10 +14,9 @@ from pathlib import Path
 
 import convexrope
 from convexrope import io, plotting
-from convexrope.examples import HOOK, YOKE
-from convexrope.plotting import demo_figure
-from convexrope.examples import BRACKET, SPIRAL
+from convexrope.examples import BRACKET, HOOK, SPIRAL, YOKE
 from convexrope.grasp import Gripper, grasps
+from convexrope.plotting import demo_figure
 
 HERE = Path(__file__).resolve().parent
 OUT = HERE / "gallery"
