@@ -395,10 +395,10 @@ def test_round_trip_every_format(fmt, tmp_path):
                 min_size=3, max_size=12))
 def test_round_trip_is_exact_for_any_floats(pts):
     pts = np.array(pts, dtype=float)
-    if (pts[0] == pts[-1]).all():  # a closing point is dropped by ring formats
+    while len(pts) > 3 and (pts[0] == pts[-1]).all():  # ring formats drop closing points
         pts = pts[:-1]
-        if len(pts) < 3:
-            return
+    if (pts[0] == pts[-1]).all():
+        return
     for fmt in ("xy", "csv", "json", "geojson", "wkt", "wkb"):
         back = io.parse(io.dumps(pts, fmt), fmt)[0].vertices
         np.testing.assert_array_equal(back, pts, err_msg=fmt)
