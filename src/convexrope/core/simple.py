@@ -80,6 +80,13 @@ terminate.
 Everything here is plain ``@jit`` code (:func:`convexrope.config.jit`) over
 NumPy arrays (no closures, no ``fastmath``), and it runs unchanged as Python
 with ``NUMBA_DISABLE_JIT=1``.
+
+Why one file: the sweep and its treap share one node layout and one
+comparator (the exact "which edge is above" order at the sweep position),
+and the treap's operations are only correct under the sweep's invariants
+(no two stored edges cross, so the order is consistent).  Apart, each half
+would be unreadable without the other; the docstring above is a fifth of the
+file.
 """
 
 from __future__ import annotations
