@@ -12,7 +12,9 @@ working)::
     |-- MissingDependencyError   (also ImportError) an optional extra is missing
     |-- MeshError                a mesh cannot be read or holds no triangles
     |-- SectionError             no plane gave an analysable section
-    `-- ImageError               an image cannot be read or holds no object
+    |-- ImageError               an image cannot be read or holds no object
+    `-- CertificateError         (also AssertionError) a result fails its
+                                 certificate (convexrope.testing.check_ropes)
 
     ConvexRopeWarning (UserWarning)
     |-- SectionWarning           a plane or a loop of its section was skipped
@@ -37,7 +39,7 @@ from types import ModuleType
 
 __all__ = [
     "ConvexRopeError", "InvalidPolygonError", "ParseError", "UnknownFormatError",
-    "MissingDependencyError", "MeshError", "SectionError", "ImageError",
+    "MissingDependencyError", "MeshError", "SectionError", "ImageError", "CertificateError",
     "ConvexRopeWarning", "SectionWarning", "ImageWarning", "require",
 ]
 
@@ -115,6 +117,13 @@ class SectionError(ConvexRopeError):
 
 class ImageError(ConvexRopeError):
     """An image cannot be read, or holds no object to analyse."""
+
+
+class CertificateError(ConvexRopeError, AssertionError):
+    """A result violates one of the invariants that
+    :func:`convexrope.testing.check_ropes` certifies (a corrupted result, or a
+    bug: please report it).  It is also an ``AssertionError``, so test
+    runners report it as a failed check."""
 
 
 class ConvexRopeWarning(UserWarning):

@@ -37,10 +37,9 @@ from fractions import Fraction
 import numpy as np
 
 from .core.result import Ropes
+from .errors import CertificateError
 
-
-class CertificateError(AssertionError):
-    """A result violates one of the invariants of :func:`check_ropes`."""
+__all__ = ["CertificateError", "check_ropes"]
 
 
 def _orient(p, q, r) -> int:

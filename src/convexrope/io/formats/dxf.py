@@ -13,8 +13,8 @@ import io as _io
 import math
 import re
 
+from ...errors import require
 from ._base import (
-    MissingDependencyError,
     ParseError,
     PolygonRecord,
     as_vertices,
@@ -23,12 +23,7 @@ from ._base import (
 
 
 def _ezdxf():
-    try:
-        import ezdxf  # noqa: F401
-        from ezdxf import recover  # noqa: F401
-    except ImportError:  # pragma: no cover - depends on the environment
-        raise MissingDependencyError(
-            "reading and writing DXF needs ezdxf: pip install 'convexrope[dxf]'") from None
+    require("ezdxf.recover", "dxf", "reading and writing DXF", "ezdxf")
     import ezdxf
 
     return ezdxf

@@ -24,8 +24,8 @@ import math
 import re
 
 from ...core.rings import point_in_ring
+from ...errors import require
 from ._base import (
-    MissingDependencyError,
     ParseError,
     PolygonRecord,
     as_vertices,
@@ -71,14 +71,11 @@ class _Node:
 
 
 def _parse_xml(text: str, source: str) -> _Node:
-    try:
-        import defusedxml
-        import defusedxml.expatreader  # noqa: F401
-    except ImportError:  # pragma: no cover - depends on the environment
-        raise MissingDependencyError(
-            "reading SVG needs defusedxml: pip install 'convexrope[svg]'") from None
+    require("defusedxml.expatreader", "svg", "reading SVG", "defusedxml")
     from xml.sax import SAXParseException
     from xml.sax.handler import ContentHandler
+
+    import defusedxml
 
     class Handler(ContentHandler):
         def __init__(self):
