@@ -108,7 +108,7 @@ def test_coordinates_are_column_row_with_y_down():
 
 
 def test_scale_gives_physical_units():
-    Gripper = pytest.importorskip("convexrope.grasps").Gripper
+    Gripper = pytest.importorskip("convexrope.grasp").Gripper
     poly = BRACKET * 4 + 10  # 4 px per mm
     img = P.rasterize(poly, (230, 270))
     px = images.analyse_image(img, gripper=Gripper(max_opening=400))
@@ -117,14 +117,14 @@ def test_scale_gives_physical_units():
     assert np.allclose(b.polygon, 0.25 * a.polygon)
     assert np.array_equal(b.polygon_px, a.polygon_px)
     assert mm.unit == "mm" and px.unit == "px"
-    wa = sorted(float(g["width"]) for g in a.grasp_dicts)
-    wb = sorted(float(g["width"]) for g in b.grasp_dicts)
+    wa = sorted(g.width for g in a.grasps)
+    wb = sorted(g.width for g in b.grasps)
     assert wb == pytest.approx([0.25 * w for w in wa])
     # the gripper is in the output units: 100 mm = 400 px
     assert len(wa) == len(wb) > 0
     narrow = images.analyse_image(img, scale=0.25, gripper=Gripper(max_opening=55))
-    assert all(float(g["width"]) <= 55 for g in narrow.contours[0].grasp_dicts)
-    assert len(narrow.contours[0].grasp_dicts) < len(wb)
+    assert all(g.width <= 55 for g in narrow.contours[0].grasps)
+    assert len(narrow.contours[0].grasps) < len(wb)
     d = mm.to_dict()
     assert d["scale"] == 0.25 and d["unit"] == "mm" and d["kind"] == "image"
 
@@ -383,5 +383,5 @@ def test_to_dict_is_a_schema_document(name, poly, shape, kw):
     assert d["segmentation"]["method"] == ("fixed" if "threshold" in kw else "binary")
     for c, cd in zip(res.contours, d["contours"], strict=True):
         assert cd["ropes"] == json.loads(_json.dumps(_json.ropes_record(c.ropes)))
-        assert cd["grasps"] == json.loads(_json.dumps(c.grasp_dicts))
+        assert cd["grasps"] == json.loads(_json.dumps(_json.grasp_records(c.grasps)))
     assert [r.n for r in _json.from_json(d)] == [c.ropes.n for c in res.contours]

@@ -16,8 +16,9 @@ pytest.importorskip("mapbox_earcut")  # trimesh's cap triangulation, for the tes
 from paths import EXAMPLES  # noqa: E402
 
 import convexrope  # noqa: E402
+from convexrope.io.documents import grasp_records  # noqa: E402
 from convexrope.parts import mesh as slicing  # noqa: E402
-from convexrope.parts.frames import clean_ring, plane_frame  # noqa: E402
+from convexrope.parts.frames import _signed_area, clean_ring, plane_frame  # noqa: E402
 
 try:
     from . import parts3d as P
@@ -93,7 +94,7 @@ def _check_same_as_profile(res, profile, height, t=None, angle_tol=0.0, gripper=
     # orientation: the section is CCW in its frame; the profile's vertices in
     # section order are CCW or CW depending on the frame's handedness
     pp = np.asarray(profile, dtype=float)
-    mirrored = slicing._signed_area(pp[vmap]) < 0
+    mirrored = _signed_area(pp[vmap]) < 0
     assert np.array_equal(r3.visible, r2.visible[vmap])
     ccw2, cw2 = (r2.cw_source, r2.ccw_source) if mirrored else (r2.ccw_source, r2.cw_source)
     vis = np.flatnonzero(r3.visible)
@@ -103,8 +104,8 @@ def _check_same_as_profile(res, profile, height, t=None, angle_tol=0.0, gripper=
         assert np.array_equal(vmap[r3.cw_source[vis]], cw2[vmap][vis])
         assert sorted(vmap[r3.hull].tolist()) == sorted(r2.hull.tolist())
         # grasps: the same set, widths, scores and depth intervals
-        d2 = {_grasp_key(d, np.arange(r2.n)): d for d in g2.to_dicts()}
-        d3 = {_grasp_key(d, vmap): d for d in s.grasps.to_dicts()}
+        d2 = {_grasp_key(d, np.arange(r2.n)): d for d in grasp_records(g2)}
+        d3 = {_grasp_key(d, vmap): d for d in grasp_records(s.grasps)}
         assert len(d2) == len(g2) and len(d3) == len(s.grasps)
         assert set(d3) == set(d2)
         assert len(d3) > 0
@@ -127,9 +128,9 @@ def _check_same_as_profile(res, profile, height, t=None, angle_tol=0.0, gripper=
         ang = math.degrees(math.atan2(approach2[1], approach2[0]))
         return (d["kind"], round(ang, 4) % 360.0, round(float(d["width"]), 6))
 
-    c2 = {config(d["approach"], d) for d in g2.to_dicts()}
+    c2 = {config(d["approach"], d) for d in grasp_records(g2)}
     c3 = {config((R.T @ s.plane.vector_to_3d(d["approach"]))[:2], d)
-          for d in s.grasps.to_dicts()}
+          for d in grasp_records(s.grasps)}
     assert c3 == c2 and len(c2) > 0
     return s, vmap
 
@@ -191,7 +192,7 @@ def test_detect_extrusions_on_prisms_and_non_prisms():
         assert len(ex) == 1
         assert ex[0].axis.tolist() == [0, 0, 1]
         assert (ex[0].start, ex[0].end) == (0.0, 20.0)
-        assert ex[0].cap_area == pytest.approx(abs(slicing._signed_area(
+        assert ex[0].cap_area == pytest.approx(abs(_signed_area(
             np.asarray(P.PROFILES[name], float))))
     box = trimesh.creation.box((30.0, 10.0, 4.0))
     axes = [e.axis.tolist() for e in slicing.detect_extrusions(box)]
@@ -329,8 +330,8 @@ def test_overlapping_contacts_put_fingers_at_center_plus_minus_half_width():
                                angle_tol=0.0)
     checked = 0
     for g in res.grasps:
-        edges = all(c["surface"] == "edge" for c in g.grasp["contacts"])
-        if float(g.grasp["overlap"]) > 0 and edges:
+        edges = all(c.surface == "edge" for c in g.planar.contacts)
+        if g.planar.overlap > 0 and edges:
             assert g.on_surface
             x = g.pose[:3, 0]
             assert np.allclose(g.finger_points[0], g.center - 0.5 * g.width * x, atol=1e-9)

@@ -48,7 +48,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..core.validate import prepare
-from ..errors import InvalidPolygonError
+from ..errors import ImageError, ImageWarning, InvalidPolygonError, require
+from ..io.documents import document, grasp_records, gripper_record, jsonable, ropes_record
 from .frames import _canonical_ring, _signed_area, analyse_polygon
 
 __all__ = [
@@ -78,24 +79,8 @@ DEFAULT_ANGLE_TOL = math.radians(3.0)
 DEFAULT_MIN_AREA = 16
 
 
-class ImageError(ValueError):
-    """An image cannot be read, or holds no object to analyse."""
-
-
-class ImageWarning(UserWarning):
-    """A contour was skipped or is suspect (the message names it)."""
-
-
 def _skimage():
-    try:
-        import skimage.measure  # noqa: F401
-    except ImportError as exc:  # pragma: no cover - exercised without the extra
-        raise ImportError(
-            "convexrope.parts.image needs scikit-image: pip install 'convexrope[image]'"
-        ) from exc
-    import skimage
-
-    return skimage
+    return require("skimage.measure", "image", "convexrope.parts.image", "scikit-image")
 
 
 # -- reading and segmenting ----------------------------------------------
@@ -398,8 +383,9 @@ class ImageContour:
         is reachable from outside).
     touches_border : bool
         The piece touches the image border: its outline is cut by the frame.
-    ropes, grasps
-        Analysis of ``polygon`` (its own vertex numbering).
+    ropes : Ropes
+    grasps : Grasps
+        Analysis of ``polygon`` (its own vertex numbering), best first.
     """
 
     index: int
@@ -412,14 +398,17 @@ class ImageContour:
     touches_border: bool
     ropes: object
     grasps: object
-    grasp_dicts: list = field(repr=False, default_factory=list)
+
+    @property
+    def grasp_dicts(self) -> list:
+        """The JSON records of :attr:`grasps` (transitional: read
+        :attr:`grasps` instead)."""
+        return grasp_records(self.grasps)
 
     def to_dict(self) -> dict:
         """JSON-ready dict (schema ``$defs/image_contour``): ``ropes`` is the
         ropes record of a ``ropes`` document, ``grasps`` the planar grasp
         records of a ``grasps`` document."""
-        from ..io.documents import jsonable, ropes_record
-
         return jsonable(
             {
                 "index": self.index,
@@ -432,7 +421,7 @@ class ImageContour:
                 "touches_border": self.touches_border,
                 "visible": np.flatnonzero(self.ropes.visible).tolist(),
                 "ropes": ropes_record(self.ropes),
-                "grasps": self.grasp_dicts,
+                "grasps": grasp_records(self.grasps),
             }
         )
 
@@ -456,6 +445,10 @@ class ImageAnalysis:
     contours : tuple of ImageContour
     warnings : tuple of str
     options : dict
+        ``threshold``, ``object``, ``tolerance_px``, ``min_area_px``,
+        ``angle_tol``, ``kinds``, ``top``.
+    gripper : convexrope.grasp.Gripper
+        The gripper every contour was analysed with.
     """
 
     source: str
@@ -468,12 +461,13 @@ class ImageAnalysis:
     contours: tuple
     warnings: tuple
     options: dict
+    gripper: object = None
 
     def to_dict(self) -> dict:
         """The ``image`` JSON document (schema version
         :data:`convexrope.io.documents.SCHEMA_VERSION`, ``$defs/image_document``)."""
-        from ..io.documents import document, jsonable
-
+        options = dict(self.options)
+        options["gripper"] = None if self.gripper is None else gripper_record(self.gripper)
         return jsonable(
             document(
                 "image",
@@ -486,7 +480,7 @@ class ImageAnalysis:
                 scale=self.scale,
                 unit=self.unit,
                 segmentation=self.segmentation,
-                options=self.options,
+                options=options,
                 warnings=list(self.warnings),
                 contours=[c.to_dict() for c in self.contours],
             )
@@ -576,19 +570,18 @@ def analyse_image(
                         "to keep the polygon simple")
         poly = poly_px * s
         try:
-            r, gs, dicts = analyse_polygon(poly, gripper=gripper, angle_tol=angle_tol,
-                                           kinds=kinds, top=top)
+            r, gs = analyse_polygon(poly, gripper=gripper, angle_tol=angle_tol,
+                                    kinds=kinds, top=top)
         except InvalidPolygonError as exc:  # pragma: no cover - simplify checked it
             _warn(msgs, f"{where}: cannot be analysed: {exc}; skipped")
             continue
         out.append(ImageContour(len(out), poly_px, poly, used, len(b.contour), b.area,
-                                b.holes, b.touches_border, r, gs, dicts))
+                                b.holes, b.touches_border, r, gs))
     if not out:
         raise ImageError(
             f"{name}: no contour to analyse"
             + (f" ({'; '.join(msgs)})" if msgs else f" (no piece of {min_area} pixels or more)")
         )
-    g = out[0].grasps.gripper if hasattr(out[0].grasps, "gripper") else gripper
     opts = {
         "threshold": seg["threshold"],
         "object": seg["object"],
@@ -597,13 +590,9 @@ def analyse_image(
         "angle_tol": float(angle_tol),
         "kinds": list(kinds),
         "top": top,
-        "gripper": None if g is None else {
-            "min_opening": g.min_opening, "max_opening": g.max_opening,
-            "finger_length": g.finger_length, "mu": g.mu,
-        },
     }
     return ImageAnalysis(name, tuple(mask.shape), img, mask, seg, s, unit, tuple(out),
-                         tuple(msgs), opts)
+                         tuple(msgs), opts, out[0].grasps.gripper)
 
 
 def figure(analysis: ImageAnalysis, **kw):

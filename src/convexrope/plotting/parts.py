@@ -100,7 +100,7 @@ def mesh_figure(analysis, *, top: int = 3, max_sections: int = 3, size=None, dpi
         ax3.plot(p[:, 0], p[:, 1], p[:, 2], color="#222222", lw=1.6, gid="section")
     lo, hi = mesh.bounds
     margin = 0.08 * float(np.linalg.norm(hi - lo))
-    fl = _finger_length(analysis)
+    fl = float(analysis.gripper.finger_length)
     pal = COLORS["grasps"]
     for r, g in enumerate(analysis.grasps[:top]):
         col = pal[r % len(pal)]
@@ -128,14 +128,6 @@ def mesh_figure(analysis, *, top: int = 3, max_sections: int = 3, size=None, dpi
     if analysis.grasps:
         ax3.legend(loc="upper left", fontsize=7)
     return fig
-
-
-def _finger_length(analysis) -> float:
-    """The finger length of the gripper an analysis was made with."""
-    g = getattr(analysis, "gripper", None)
-    if g is not None:
-        return float(g.finger_length)
-    return float(analysis.options["gripper"]["finger_length"])
 
 
 def image_figure(analysis, *, top: int = 3, size=None, dpi=100):
