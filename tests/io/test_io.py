@@ -10,13 +10,13 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from paths import DATA, ROOT
 
 import convexrope
 from convexrope import io
 from convexrope.io import documents as _json
 from convexrope.io.formats import FORMATS, sniff
 
-from paths import DATA, ROOT
 NOTCH = [[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [2.0, 1.0], [0.0, 4.0]]
 HAS_SVG = importlib.util.find_spec("defusedxml") is not None
 HAS_DXF = importlib.util.find_spec("ezdxf") is not None
@@ -501,7 +501,7 @@ def test_infinite_gripper_values_round_trip():
 
     rec = _json.gripper_record(G)
     assert rec == {"min_opening": 0.0, "max_opening": "inf", "finger_length": "inf", "mu": 0.5}
-    assert _json._num(rec["max_opening"]) == math.inf
+    assert _json.parse_number(rec["max_opening"]) == math.inf
 
 
 def test_flip_y_mirrors_after_scaling():

@@ -120,8 +120,6 @@ def parse_number(v: str | float | None) -> float:
     return float(v)
 
 
-_num = parse_number
-
 
 # --------------------------------------------------------------------------
 # Pieces
@@ -232,8 +230,6 @@ def gripper_from_record(d: dict):
 
     return Gripper(**{k: parse_number(d[k]) for k in _GRIPPER_FIELDS if k in d})
 
-
-gripper_from_json = gripper_from_record
 
 
 def _pair(p) -> list:
@@ -402,7 +398,7 @@ def from_json(text_or_doc) -> list:
             opts = doc.get("options") or {}
             kw = {}
             if "angle_tol" in opts:
-                kw["angle_tol"] = _num(opts["angle_tol"])
+                kw["angle_tol"] = parse_number(opts["angle_tol"])
             if "kinds" in opts:
                 kw["kinds"] = tuple(opts["kinds"])
             if opts.get("top") is not None:
