@@ -232,3 +232,11 @@ def analyse_polygon(polygon, *, gripper=None, angle_tol=0.0, kinds=("squeeze", "
     gs = find_grasps(r, gripper if gripper is not None else Gripper(),
                      angle_tol=angle_tol, kinds=tuple(kinds), top=top)
     return r, gs
+
+
+def options_record(options: dict, gripper) -> dict:
+    """The ``options`` of a part document: ``options`` and, last, the
+    ``gripper`` record (:func:`convexrope.io.documents.gripper_record`)."""
+    from ..io.documents import gripper_record
+
+    return {**options, "gripper": None if gripper is None else gripper_record(gripper)}

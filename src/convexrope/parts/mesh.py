@@ -78,9 +78,9 @@ import numpy as np
 
 from ..core.result import Ropes
 from ..errors import InvalidPolygonError, MeshError, SectionError, SectionWarning
-from ..io.documents import document, gripper_record, jsonable, ropes_record
+from ..io.documents import document, jsonable, ropes_record
 from ._mesh_loading import load_mesh, mesh_info, mesh_scale
-from .frames import PlaneFrame, analyse_polygon
+from .frames import PlaneFrame, analyse_polygon, options_record
 from .lifting import Grasp3D, grasps3d_arrays, lift_grasp
 from .planes import (
     DEFAULT_EXTRUSION_TOL,
@@ -250,8 +250,6 @@ class MeshAnalysis:
     def to_dict(self) -> dict:
         """The ``mesh`` JSON document (schema version
         :data:`convexrope.io.documents.SCHEMA_VERSION`, ``$defs/mesh_document``)."""
-        options = dict(self.options)
-        options["gripper"] = None if self.gripper is None else gripper_record(self.gripper)
         return jsonable(
             document(
                 "mesh",
@@ -264,7 +262,7 @@ class MeshAnalysis:
                 ),
                 planes=[p.to_dict() for p in self.planes],
                 extrusion=None if self.extrusion is None else self.extrusion.to_dict(),
-                options=options,
+                options=options_record(self.options, self.gripper),
                 warnings=list(self.warnings),
                 sections=[s.to_dict() for s in self.sections],
                 grasps=[{"rank": i + 1, **g.to_dict()} for i, g in enumerate(self.grasps)],
