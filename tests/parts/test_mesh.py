@@ -634,3 +634,14 @@ def test_to_dict_is_a_schema_document(i):
     for g, gd in zip(res.grasps, d["grasps"], strict=True):
         assert np.array_equal(np.array(gd["pose"]), g.pose)
     assert [r.n for r in _json.from_json(d)] == [s.ropes.n for s in res.sections]
+
+
+def test_parts_never_import_plotting():
+    import subprocess
+    import sys
+
+    code = ("import sys; import convexrope.parts.mesh, convexrope.parts.image; "
+            "print([m for m in sys.modules "
+            "if m.startswith(('convexrope.plotting', 'matplotlib'))])")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"

@@ -300,3 +300,15 @@ def test_demo_figure_panels_of_two_parts(tmp_path):
     assert gid(axes[0], "jaw") and gid(axes[2], "tree-ccw") and gid(axes[-1], "rope-ccw")
     plotting.save(fig, tmp_path / "d.png")
     assert (tmp_path / "d.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_without_matplotlib_the_error_names_package_and_extra(monkeypatch):
+    import sys
+
+    for name in list(sys.modules):
+        if name == "matplotlib" or name.startswith("matplotlib."):
+            monkeypatch.delitem(sys.modules, name)
+    monkeypatch.setitem(sys.modules, "matplotlib", None)  # import fails
+    with pytest.raises(convexrope.errors.MissingDependencyError,
+                       match=r"matplotlib: pip install 'convexrope\[plot\]'"):
+        plotting.plot_polygon(YOKE)

@@ -7,7 +7,7 @@ import warnings
 
 import numpy as np
 
-from ..errors import MeshError, require
+from ..errors import MeshError, MissingDependencyError, require
 
 __all__ = ["load_mesh", "mesh_info", "mesh_scale"]
 
@@ -47,7 +47,7 @@ def load_mesh(source, *, file_type: str | None = None):
         except MeshError:
             raise
         except ImportError as exc:  # e.g. lxml for 3MF
-            raise ImportError(
+            raise MissingDependencyError(
                 f"{name}: reading this format needs a package that is not installed: "
                 f"{exc} (pip install 'convexrope[mesh]')"
             ) from None

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import SectionWarning
+from ..errors import SectionWarning, require
 from ._mesh_loading import load_mesh, mesh_scale
 from .frames import PlaneFrame, _canonical_ring, _signed_area, clean_ring
 
@@ -179,15 +179,13 @@ def cut(mesh, frame: PlaneFrame, *, tolerance: float | None = None, messages=Non
     tol = DEFAULT_RELATIVE_TOLERANCE * mesh_scale(mesh) if tolerance is None else float(tolerance)
     where = frame.describe()
     scale = mesh_scale(mesh)
+    for module in ("scipy.sparse.csgraph", "scipy.spatial"):
+        require(module, "mesh", "cutting meshes", "scipy")
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             lines = trimesh_plane_segments(mesh, frame)
             loops3, problems = _loops_from_segments(lines, 1e-9 * max(scale, 1e-300))
-    except ImportError as exc:  # scipy missing
-        raise ImportError(
-            f"cutting meshes needs scipy: pip install 'convexrope[mesh]' ({exc})"
-        ) from None
     except Exception as exc:  # trimesh failing on degenerate input
         _warn(msgs, f"{where}: trimesh could not cut the mesh ({type(exc).__name__}: {exc}); "
                     "plane skipped")
