@@ -7,6 +7,8 @@ senses; then every index is mapped back to the caller's numbering.
 
 from __future__ import annotations
 
+import threading
+
 import numpy as np
 
 from ..config import PARALLEL_MIN_N
@@ -62,7 +64,7 @@ def ropes(vertices, *, validate: bool = True) -> Ropes:
     fault = None
     if validate and prep.n >= PARALLEL_MIN_N:
         # the exact simplicity sweep runs on the second core meanwhile
-        fut = _pool().submit(simplicity_fault, prep)
+        fut = _Beside(simplicity_fault, prep)
         try:
             result = _analyse(prep, threads=False)
         except ValueError:
@@ -87,16 +89,37 @@ def ropes(vertices, *, validate: bool = True) -> Ropes:
     return result
 
 
-_POOL = None
+class _Beside:
+    """One call run on a thread of its own, started at once; :meth:`result`
+    joins it and returns (or raises) what the call did.
 
+    A thread per call, never a pool kept between calls: a process forked
+    after a pool's threads started inherits the pool but not its threads,
+    and its first call would wait forever.  Starting a thread costs tens of
+    microseconds; it is only used on polygons of :data:`PARALLEL_MIN_N`
+    vertices or more, whose analysis takes milliseconds.
+    """
 
-def _pool():
-    global _POOL
-    if _POOL is None:
-        from concurrent.futures import ThreadPoolExecutor
+    __slots__ = ("_thread", "_value", "_error")
 
-        _POOL = ThreadPoolExecutor(max_workers=2, thread_name_prefix="convexrope")
-    return _POOL
+    def __init__(self, f, *args):
+        self._value = None
+        self._error = None
+        self._thread = threading.Thread(target=self._run, args=(f, args),
+                                        name="convexrope", daemon=True)
+        self._thread.start()
+
+    def _run(self, f, args):
+        try:
+            self._value = f(*args)
+        except BaseException as exc:  # noqa: BLE001 - handed to the caller
+            self._error = exc
+
+    def result(self):
+        self._thread.join()
+        if self._error is not None:
+            raise self._error
+        return self._value
 
 
 def _pair(f, args_a, args_b, threads):
@@ -104,7 +127,7 @@ def _pair(f, args_a, args_b, threads):
     kernels release the GIL)."""
     if not threads:
         return f(*args_a), f(*args_b)
-    fut = _pool().submit(f, *args_b)
+    fut = _Beside(f, *args_b)
     ra = f(*args_a)
     return ra, fut.result()
 
