@@ -25,10 +25,10 @@ from convexrope.examples import BRACKET
 
 from paths import DATA, ROOT
 NOTCH = [[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [2.0, 1.0], [0.0, 4.0]]
-HAS_GRASPS = importlib.util.find_spec("convexrope.grasps") is not None
+HAS_GRASPS = importlib.util.find_spec("convexrope.grasp") is not None
 HAS_PLOT = importlib.util.find_spec("matplotlib") is not None
 HAS_SCHEMA = importlib.util.find_spec("jsonschema") is not None
-needs_grasps = pytest.mark.skipif(not HAS_GRASPS, reason="convexrope.grasps not present")
+needs_grasps = pytest.mark.skipif(not HAS_GRASPS, reason="convexrope.grasp not present")
 needs_plot = pytest.mark.skipif(not HAS_PLOT, reason="needs matplotlib ([plot] extra)")
 
 
@@ -353,7 +353,7 @@ def test_grasps_json_table_csv():
     doc = doc_of(run("grasps", "--example", "yoke", "--json", "--top", "4"))
     (res,) = doc["results"]
     gs = grasps(convexrope.ropes(YOKE), Gripper(), top=4)
-    assert res["grasps"] == json.loads(_json.dumps(gs.to_dicts()))
+    assert res["grasps"] == json.loads(_json.dumps(_json.grasp_records(gs)))
     assert doc["gripper"]["max_opening"] == "inf" and doc["options"]["top"] == 4
     table = run("grasps", "--example", "yoke", "--top", "4").stdout
     assert table.startswith(f"== example 'yoke': {len(gs)} grasp")
@@ -361,7 +361,7 @@ def test_grasps_json_table_csv():
                                                             ln)]) == len(gs)
     rows = list(csv.DictReader(io.StringIO(run("grasps", "--example", "yoke", "--csv",
                                                "--top", "4").stdout)))
-    assert [r["kind"] for r in rows] == [g["kind"] for g in gs.to_dicts()]
+    assert [r["kind"] for r in rows] == [g.kind for g in gs]
 
 
 @needs_grasps
@@ -372,7 +372,7 @@ def test_grasps_gripper_options():
                        "--kind", "expansion"))
     gs = grasps(convexrope.ropes(YOKE), Gripper(max_opening=20.0), kinds=("expansion",))
     got = small["results"][0]["grasps"]
-    assert got == json.loads(_json.dumps(gs.to_dicts()))
+    assert got == json.loads(_json.dumps(_json.grasp_records(gs)))
     assert all(g["kind"] == "expansion" and g["width"] <= 20 for g in got)
     run("grasps", "--example", "yoke", "--mu", "-1", code=2)
     run("grasps", "--example", "yoke", "--kind", "pinch", code=2)
@@ -447,7 +447,7 @@ def test_readme_command(cmd, tmp_path, monkeypatch):
         else:
             pytest.skip(f"not a convexrope command: {stage}")
         if argv and argv[0] in ("demo", "grasps") and not HAS_GRASPS:
-            pytest.skip("convexrope.grasps not present")
+            pytest.skip("convexrope.grasp not present")
         if argv and (argv[0] == "plot" or argv[0] == "demo") and not HAS_PLOT:
             pytest.skip("needs matplotlib")
         res = CliRunner().invoke(main, argv, input=stdin)
@@ -477,7 +477,8 @@ def test_without_matplotlib_demo_still_runs_and_plot_exits_2(monkeypatch, tmp_pa
             monkeypatch.delitem(sys.modules, name)
     monkeypatch.setitem(sys.modules, "matplotlib", None)  # import fails
     res = run("demo", "-o", tmp_path / "d.png")
-    assert "no figure: figures need matplotlib: pip install 'convexrope[plot]'" in res.stderr
+    assert "no figure: " in res.stderr
+    assert "needs matplotlib: pip install 'convexrope[plot]'" in res.stderr
     assert "== yoke" in res.stdout and not (tmp_path / "d.png").exists()
     res = run("plot", DATA / "notch.xy", "-o", tmp_path / "p.png", code=2)
     assert "pip install 'convexrope[plot]'" in res.stderr
