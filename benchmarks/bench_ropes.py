@@ -29,7 +29,6 @@ import statistics
 import subprocess
 import sys
 import tempfile
-import textwrap
 import time
 from pathlib import Path
 
@@ -255,7 +254,7 @@ def comb(teeth, facets, overhang=False, W=10.0, H=10.0, b=1.0, c=1.0, a=1.0, h=5
     pts = [(0.0, 0.0), (W, 0.0)]
     xs = np.linspace(W, c, facets + 1)
     ys = b + h * np.sin(np.pi * (W - xs) / (W - c))
-    pts += list(zip(xs.tolist(), ys.tolist()))
+    pts += list(zip(xs.tolist(), ys.tolist(), strict=True))
     top = H - a
     pts.append((c, top))
     xb = np.linspace(c, W, teeth + 1)
@@ -359,6 +358,24 @@ def warm_up(log):
     return t1 - t0
 
 
+def _time_hull_methods(P, budget):
+    """``best_of`` for each hull method on ``P``: name -> (seconds, runs); shapely is
+    (nan, 0) when it is not installed.  The timed closures die with this call, so the
+    caller's ``del P`` frees the polygon before the next size is built."""
+    res = {}
+    for name, fn in (
+        ("ropes", lambda: ropes(P)),
+        ("ropes_nv", lambda: ropes(P, validate=False)),
+        ("shapely", (lambda: shapely_hull(P)) if shapely is not None else None),
+        ("melkman", lambda: melkman_hull(P)),
+    ):
+        if fn is None:
+            res[name] = (float("nan"), 0)
+            continue
+        res[name] = best_of(fn, budget)
+    return res
+
+
 def section_speed(sizes, budget, seed, log):
     out = ["## 1. Speed: ns per vertex (JIT warm, best of k)", ""]
     notes = []
@@ -383,17 +400,7 @@ def section_speed(sizes, budget, seed, log):
             if h_melk != h_ropes or (h_shp is not None and h_shp != h_ropes):
                 notes.append(f"{fam_name} n={n}: hull sizes differ: ropes {h_ropes}, "
                              f"Melkman {h_melk}, shapely {h_shp}")
-            res = {}
-            for name, fn in (
-                ("ropes", lambda: ropes(P)),
-                ("ropes_nv", lambda: ropes(P, validate=False)),
-                ("shapely", (lambda: shapely_hull(P)) if shapely is not None else None),
-                ("melkman", lambda: melkman_hull(P)),
-            ):
-                if fn is None:
-                    res[name] = (float("nan"), 0)
-                    continue
-                res[name] = best_of(fn, budget)
+            res = _time_hull_methods(P, budget)
             ns = {k: v[0] / n * 1e9 for k, v in res.items()}
             ks = "/".join(str(res[k][1]) for k in ("ropes", "ropes_nv", "shapely", "melkman"))
             rows.append([
@@ -607,7 +614,7 @@ def section_comb(sizes, budget, log):
             st = r.stats
             vis = int(r.visible.sum())
             del r
-            t, k = best_of(lambda: ropes(P), budget, kmin=2, kmax=20)
+            t, k = best_of(lambda P=P: ropes(P), budget, kmin=2, kmax=20)
             tr = _rope_pass_time(P)
             ccw = st["ccw"]["turns"]
             pe = st["shadow"]["pocket_edges"]
@@ -717,9 +724,10 @@ def section_memory(n, seed, log):
                    "tracemalloc peak (MiB)", "RSS retained with result (MiB)",
                    "first-call ms (cold pages)"], rows), "",
             f"Input: {n:,} x 2 float64 = {P.nbytes / 2**20:.1f} MiB, loaded before the "
-            "baseline.  Peak RSS: the peak-RSS watermark `VmHWM` is reset (`/proc/self/clear_refs`) "
-            "after the JIT is warmed on a small polygon, and read after the call, minus `VmRSS` "
-            "before it (falls back to `ru_maxrss` where the reset is unavailable).  "
+            "baseline.  Peak RSS: the peak-RSS watermark `VmHWM` is reset "
+            "(`/proc/self/clear_refs`) after the JIT is warmed on a small polygon, and read "
+            "after the call, minus `VmRSS` before it (falls back to `ru_maxrss` where the "
+            "reset is unavailable).  "
             "tracemalloc (a second call, same process) sees numpy and numba (NRT, through "
             "`PyMem_RawMalloc`) arrays but not GEOS's C/C++ allocations, so for shapely only "
             "the RSS column means anything.", ""]

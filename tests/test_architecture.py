@@ -67,8 +67,7 @@ def test_every_module_imports_first():
 
 
 def _source_files():
-    for path in sorted((SRC / "convexrope").rglob("*.py")):
-        yield path
+    yield from sorted((SRC / "convexrope").rglob("*.py"))
 
 
 def test_files_are_short_or_say_why():

@@ -16,16 +16,15 @@ import os
 import subprocess
 import sys
 from fractions import Fraction
-from pathlib import Path
 
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
+from paths import SRC
 
 from convexrope.core.simple import find_intersection
 
-from paths import SRC
 ULP = 2.0**-53  # half the spacing of the floats in [0.5, 1)
 
 

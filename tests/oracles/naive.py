@@ -288,7 +288,7 @@ def oracle(points, check_simple=False):
             else:
                 key[k] = (1, 0, 0)
 
-        def dkey(a, b):
+        def dkey(a, b, K=K):
             if b > 0:
                 return (0, 1, (-a << K) // b)
             if b < 0:
@@ -326,12 +326,12 @@ def oracle(points, check_simple=False):
             continue
         if len(gaps) > 1:
             raise AssertionError(
-                "vertex %d: free set is not a single arc (polygon not simple?)" % j)
+                f"vertex {j}: free set is not a single arc (polygon not simple?)")
         g0, g1 = gaps[0]
         if g1 == _TOP:
             g1 = _ZERO
 
-        def nearest(gk):
+        def nearest(gk, j=j, key=key, VX=VX, VY=VY):
             best, bd = -1, None
             for k in rng_n:
                 if k != j and key[k] == gk:

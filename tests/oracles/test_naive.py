@@ -7,15 +7,9 @@ import math
 import random
 from fractions import Fraction as Fr
 
+import polygons
 import pytest
-
-try:
-    from . import naive, polygons
-except ImportError:  # tests/ on sys.path
-    import naive
-    import polygons
-
-from naive import oracle, is_simple, orientation
+from naive import is_simple, oracle, orientation
 
 FIX = polygons.FIXTURES
 
@@ -427,17 +421,18 @@ def _brute_cases():
     rng = random.Random(20240611)
     cases = [(name, pts) for name, pts in FIX.items()]
     for i in range(6):
-        cases.append(("star%d" % i, polygons.random_star(rng, rng.randint(3, 16), radius=50)))
+        cases.append((f"star{i}", polygons.random_star(rng, rng.randint(3, 16), radius=50)))
     for i in range(6):
-        cases.append(("twoopt%d" % i, polygons.two_opt(rng, rng.randint(4, 22), size=40)))
+        cases.append((f"twoopt{i}", polygons.two_opt(rng, rng.randint(4, 22), size=40)))
     for i in range(5):
-        cases.append(("spacepart%d" % i, polygons.space_partition(rng, rng.randint(4, 20), size=40)))
+        cases.append(
+            (f"spacepart{i}", polygons.space_partition(rng, rng.randint(4, 20), size=40)))
     for i in range(6):
-        cases.append(("grid%d" % i, polygons.grid_walk(rng, rng.randint(4, 30))))
+        cases.append((f"grid{i}", polygons.grid_walk(rng, rng.randint(4, 30))))
     for i in range(12):
-        cases.append(("degen%d" % i, polygons.degenerate(rng, rng.randint(4, 22))))
+        cases.append((f"degen{i}", polygons.degenerate(rng, rng.randint(4, 22))))
     for i in range(6):
-        cases.append(("neardegen%d" % i, polygons.near_degenerate(rng, rng.randint(4, 18))))
+        cases.append((f"neardegen{i}", polygons.near_degenerate(rng, rng.randint(4, 18))))
     cases.append(("paper", polygons.paper_random(rng)))
     return cases
 
@@ -496,7 +491,7 @@ def test_hull_against_shapely():
 def test_shadows_against_shapely():
     """Float cross-check of clearances on random 53/58-gons."""
     pytest.importorskip("shapely")
-    from shapely.geometry import LineString, Polygon, Point
+    from shapely.geometry import LineString, Point, Polygon
     rng = random.Random(11)
     checked = 0
     for _ in range(8):
@@ -565,7 +560,10 @@ def assert_equivalent(r1, r2, m, mirror=False, T=lambda p: p, lin=lambda v: v, f
     assert sorted(m[i] for i in r1["hull_boundary"]) == r2["hull_boundary"]
     c1, w1 = ("cw_source", "ccw_source") if mirror else ("ccw_source", "cw_source")
     s1 = {"ccw": "cw", "cw": "ccw"} if mirror else {"ccw": "ccw", "cw": "cw"}
-    mm = lambda k: -1 if k == -1 else m[k]
+
+    def mm(k):
+        return -1 if k == -1 else m[k]
+
     for j in range(n):
         k = m[j]
         assert r2["visible"][k] == r1["visible"][j]
@@ -592,13 +590,13 @@ def _invariance_cases():
     rng = random.Random(99)
     cases = list(FIX.items())
     for i in range(3):
-        cases.append(("paper%d" % i, polygons.paper_random(rng)))
+        cases.append((f"paper{i}", polygons.paper_random(rng)))
     for i in range(4):
-        cases.append(("degen%d" % i, polygons.degenerate(rng, rng.randint(5, 25))))
+        cases.append((f"degen{i}", polygons.degenerate(rng, rng.randint(5, 25))))
     for i in range(2):
-        cases.append(("grid%d" % i, polygons.grid_walk(rng, rng.randint(10, 40))))
+        cases.append((f"grid{i}", polygons.grid_walk(rng, rng.randint(10, 40))))
     for i in range(2):
-        cases.append(("near%d" % i, polygons.near_degenerate(rng, rng.randint(5, 20))))
+        cases.append((f"near{i}", polygons.near_degenerate(rng, rng.randint(5, 20))))
     return cases
 
 
@@ -624,21 +622,31 @@ def test_invariance(name, pts):
     Q = Q[k:] + Q[:k]
     assert_equivalent(r, oracle(Q), [(n - 1 - j - k) % n for j in range(n)])
     # mirror x -> -x (same order, so the orientation flips)
-    mir = lambda p: (-p[0], p[1])
+    def mir(p):
+        return (-p[0], p[1])
+
     assert_equivalent(r, oracle([mir(p) for p in P]), list(range(n)), mirror=True, T=mir, lin=mir)
     # mirror y -> -y and reverse: orientation preserved, geometry mirrored
-    mir2 = lambda p: (p[0], -p[1])
+    def mir2(p):
+        return (p[0], -p[1])
+
     assert_equivalent(r, oracle([mir2(p) for p in P[::-1]]), [n - 1 - j for j in range(n)],
                       mirror=True, T=mir2, lin=mir2)
     # translate by integers
     tx, ty = rng.randint(-1000, 1000), rng.randint(-1000, 1000)
-    tr = lambda p: (p[0] + tx, p[1] + ty)
+    def tr(p):
+        return (p[0] + tx, p[1] + ty)
+
     assert_equivalent(r, oracle([tr(p) for p in P]), list(range(n)), T=tr)
     # scale by 2
-    sc = lambda p: (2 * p[0], 2 * p[1])
+    def sc(p):
+        return (2 * p[0], 2 * p[1])
+
     assert_equivalent(r, oracle([sc(p) for p in P]), list(range(n)), T=sc, lin=sc, f=4)
     # rotate by 90 degrees (orientation preserving, changes the hull start)
-    rot = lambda p: (-p[1], p[0])
+    def rot(p):
+        return (-p[1], p[0])
+
     assert_equivalent(r, oracle([rot(p) for p in P]), list(range(n)), T=rot, lin=rot)
 
 

@@ -3,14 +3,8 @@
 import random
 from fractions import Fraction as Fr
 
+import polygons
 import pytest
-
-try:
-    from . import naive, polygons
-except ImportError:  # tests/ on sys.path
-    import naive
-    import polygons
-
 from naive import is_simple, oracle, orientation
 
 

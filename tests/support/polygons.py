@@ -57,7 +57,7 @@ def reorient(rng, pts):
 
 def _distinct_points(rng, n, lo, hi):
     if (hi - lo + 1) ** 2 < n:
-        raise ValueError("grid too small for %d distinct points" % n)
+        raise ValueError(f"grid too small for {n} distinct points")
     seen = set()
     out = []
     while len(out) < n:
@@ -115,7 +115,7 @@ def _crossing_pairs(T):
     hit = np.triu(hit, 2)
     hit[0, n - 1] = False
     ii, kk = np.nonzero(hit)
-    return list(zip(ii.tolist(), kk.tolist()))
+    return list(zip(ii.tolist(), kk.tolist(), strict=True))
 
 
 def _untangle(rng, pts, max_moves):
@@ -165,11 +165,11 @@ def _sp_chain(rng, S, a, b):
         return list(S)
     c = S[rng.randrange(len(S))]
     # line through c and a random interior point m of segment ab,
-    # m = (a*(D-l) + b*l) / D; work with D*(coordinates) to stay exact.
+    # m = (a*(D-w) + b*w) / D; work with D*(coordinates) to stay exact.
     D = 1 << 20
-    l = rng.randint(1, D - 1)
-    mx = a[0] * (D - l) + b[0] * l
-    my = a[1] * (D - l) + b[1] * l
+    w = rng.randint(1, D - 1)
+    mx = a[0] * (D - w) + b[0] * w
+    my = a[1] * (D - w) + b[1] * w
 
     def side(p):
         v = (mx - c[0] * D) * (p[1] - c[1]) - (my - c[1] * D) * (p[0] - c[0])
@@ -229,7 +229,7 @@ def _can_add(cells, c):
     c meets it in a single arc that contains at least one full edge."""
     x, y = c
     occ = {}
-    for kind, (dx, dy) in _RING:
+    for _kind, (dx, dy) in _RING:
         occ[(dx, dy)] = (x + dx, y + dy) in cells
     cov = []
     for kind, (dx, dy) in _RING:
@@ -358,7 +358,7 @@ def grid_walk(rng, n, size=None, extra=0):
             ring = ring[k:] + ring[:k]
         assert is_simple(ring)
         return ring
-    raise RuntimeError("grid_walk: could not reach %d vertices on a %d grid" % (n, size))
+    raise RuntimeError(f"grid_walk: could not reach {n} vertices on a {size} grid")
 
 
 # --------------------------------------------------------------------------
@@ -417,7 +417,7 @@ def degenerate(rng, n, size=6):
                 continue
         if len(ring) == n and is_simple(ring):
             return reorient(rng, ring)
-    raise RuntimeError("degenerate: no polygon found for n=%d" % n)
+    raise RuntimeError(f"degenerate: no polygon found for n={n}")
 
 
 def near_degenerate(rng, n, size=6):
