@@ -47,6 +47,60 @@ class Prepared:
     holes: int  # interior rings of a shapely polygon that were ignored
 
 
+#: Integers of larger magnitude do not all have an exact float64.
+_EXACT_INT = 2**53
+
+
+def _inexact_integer(where, value) -> InvalidPolygonError:
+    v = int(value)
+    try:
+        near = f"it would round to {int(float(v))}"
+    except OverflowError:
+        near = "it is too large for a float64"
+    text = str(v) if len(str(v)) <= 30 else f"{str(v)[:12]}... ({len(str(abs(v)))} digits)"
+    return InvalidPolygonError(
+        f"vertex {where} has the integer coordinate {text}, which a float64 cannot hold "
+        f"exactly ({near}): pass floats, or shift or rescale the part"
+    )
+
+
+def _to_float64(vertices) -> np.ndarray:
+    """``vertices`` as a C-contiguous float64 array of our own, refusing any
+    integer coordinate that float64 would round (beyond 2**53)."""
+    if isinstance(vertices, np.ndarray) and vertices.dtype == np.float64:
+        return np.array(vertices, order="C", copy=True)  # the common case, one copy
+    try:
+        a = np.asarray(vertices)
+        if a.dtype.kind in "iu":
+            big = (a > _EXACT_INT) | (a < -_EXACT_INT)
+            for idx in zip(*np.nonzero(big), strict=True):
+                v = int(a[idx])
+                if int(float(v)) != v:
+                    raise _inexact_integer(idx[0], v)
+        elif a.dtype == object:
+            flat = a.ravel()
+            out = np.empty(flat.shape, np.float64)
+            for k, v in enumerate(flat.tolist()):
+                if isinstance(v, int) and not isinstance(v, bool):
+                    if not -_EXACT_INT <= v <= _EXACT_INT:
+                        try:
+                            f = float(v)
+                        except OverflowError:
+                            raise _inexact_integer(k // 2 if a.ndim == 2 else k, v) from None
+                        if int(f) != v:
+                            raise _inexact_integer(k // 2 if a.ndim == 2 else k, v)
+                out[k] = float(v)
+            a = out.reshape(a.shape)
+        pts = np.asarray(a, dtype=np.float64, order="C")
+    except InvalidPolygonError:
+        raise
+    except (TypeError, ValueError, OverflowError) as exc:
+        raise InvalidPolygonError(f"vertices must be an (n, 2) array of numbers: {exc}") from None
+    if pts is a and not a.flags.owndata:  # a view of the caller's buffer
+        pts = pts.copy()
+    return pts
+
+
 def _coerce(vertices) -> tuple[np.ndarray, int]:
     holes = 0
     geom_type = getattr(vertices, "geom_type", None)
@@ -65,12 +119,7 @@ def _coerce(vertices) -> tuple[np.ndarray, int]:
             )
         if vertices.ndim == 2 and vertices.shape[1] == 3:
             vertices = vertices[:, :2]  # drop z: the analysis is planar
-    try:
-        pts = np.array(vertices, dtype=np.float64, order="C", copy=True)
-    except (TypeError, ValueError) as exc:
-        raise InvalidPolygonError(
-            f"vertices must be an (n, 2) array of numbers: {exc}"
-        ) from None
+    pts = _to_float64(vertices)
     if pts.size == 0:
         raise InvalidPolygonError("a polygon needs at least 3 distinct vertices, got 0")
     if pts.ndim != 2 or pts.shape[1] != 2:

@@ -5,6 +5,8 @@ Nothing here imports an optional dependency.
 
 from __future__ import annotations
 
+import math
+import re
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -15,7 +17,7 @@ from ...errors import MissingDependencyError, ParseError, UnknownFormatError
 __all__ = [
     "DEFAULT_TOLERANCE", "MissingDependencyError", "ParseError", "UnknownFormatError",
     "PolygonRecord", "as_vertices", "drop_repeats", "decode_text", "line_col", "fmt_num",
-    "holes_note",
+    "holes_note", "exact_float",
 ]
 
 
@@ -114,6 +116,50 @@ def fmt_num(v: float) -> str:
     if v.is_integer() and abs(v) < 1e16:
         return str(int(v))
     return repr(v)
+
+
+_INTEGER = re.compile(r"\s*[+-]?\d+\s*\Z")
+
+
+def exact_float(v) -> float:
+    """``float(v)`` for a number or its text, refusing an integer that a
+    float64 cannot hold exactly (beyond 2**53 most integers round): the
+    readers never round a coordinate silently.
+
+    Raises ``ValueError`` saying why; the readers turn it into a
+    :class:`ParseError` naming the place.
+
+    >>> exact_float("2.5"), exact_float(2**53), exact_float("-12")
+    (2.5, 9007199254740992.0, -12.0)
+    >>> try:
+    ...     exact_float(2**53 + 1)
+    ... except ValueError as exc:
+    ...     print(str(exc)[:86])
+    the integer 9007199254740993 has no exact float64 (it would round to 9007199254740992)
+    """
+    if isinstance(v, str):
+        f = float(v)
+        if not _INTEGER.match(v) or (abs(f) < 2.0**53):
+            return f
+        i = int(v)
+    elif isinstance(v, int) and not isinstance(v, bool):
+        i = v
+        if -(2**53) <= i <= 2**53:
+            return float(i)
+        try:
+            f = float(i)
+        except OverflowError:
+            f = math.inf
+    else:
+        return float(v)
+    if not math.isfinite(f):
+        digits = str(abs(i))
+        raise ValueError(f"the integer {'-' if i < 0 else ''}{digits[:12]}... ({len(digits)} "
+                         "digits) is too large for a float64")
+    if int(f) != i:
+        raise ValueError(f"the integer {i} has no exact float64 (it would round to {int(f)}): "
+                         "give it as a float, or shift or rescale the part")
+    return f
 
 
 def holes_note(name: str, holes: int) -> str:

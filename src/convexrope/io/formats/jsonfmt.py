@@ -14,7 +14,15 @@ import json.decoder
 import json.scanner
 
 from ..documents import dumps, polygons_document
-from ._base import ParseError, PolygonRecord, as_vertices, decode_text, holes_note, line_col
+from ._base import (
+    ParseError,
+    PolygonRecord,
+    as_vertices,
+    decode_text,
+    exact_float,
+    holes_note,
+    line_col,
+)
 
 GEOJSON_GEOMETRIES = (
     "Point", "MultiPoint", "LineString", "MultiLineString", "Polygon", "MultiPolygon",
@@ -115,7 +123,10 @@ class _Walker:
             want = "[x, y]" if exact2 else "[x, y] or [x, y, z]"
             raise self.error(node, path, f"expected a {what} {want} of numbers, got "
                              f"{json.dumps(node)[:60]}")
-        return (float(node[0]), float(node[1]))
+        try:
+            return (exact_float(node[0]), exact_float(node[1]))
+        except ValueError as exc:
+            raise self.error(node, path, str(exc)) from None
 
     def ring(self, node, path, exact2=True, min_len=3):
         if not isinstance(node, list):

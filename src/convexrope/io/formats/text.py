@@ -6,7 +6,7 @@ import csv
 import io as _io
 import re
 
-from ._base import ParseError, PolygonRecord, as_vertices, decode_text, fmt_num
+from ._base import ParseError, PolygonRecord, as_vertices, decode_text, exact_float, fmt_num
 
 _SPLIT = re.compile(r"[^\s,;]+")
 
@@ -54,7 +54,13 @@ def parse_xy(text: str, name: str = "<input>"):
                 line=lineno,
                 column=col,
             )
-        rows.append((float(fields[0][0]), float(fields[1][0])))
+        xy = []
+        for f, col in fields:
+            try:
+                xy.append(exact_float(f))
+            except ValueError as exc:
+                raise ParseError(str(exc), source=name, line=lineno, column=col) from None
+        rows.append((xy[0], xy[1]))
     if not rows:
         raise ParseError("no vertices found (expected one 'x y' pair per line)", source=name)
     return as_vertices(rows)
@@ -195,7 +201,10 @@ def parse_csv(text: str, source: str = "<input>"):
                     f"got {c!r}",
                     source=source, line=lineno, column=col,
                 )
-            vals.append(float(c))
+            try:
+                vals.append(exact_float(c))
+            except ValueError as exc:
+                raise ParseError(str(exc), source=source, line=lineno, column=col) from None
         key = cells[gi][0] if gi is not None else ""
         if key not in groups:
             groups[key] = []

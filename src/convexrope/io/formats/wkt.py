@@ -15,6 +15,7 @@ from ._base import (
     PolygonRecord,
     as_vertices,
     decode_text,
+    exact_float,
     fmt_num,
     holes_note,
     line_col,
@@ -189,7 +190,11 @@ class _Parser:
             coords = []
             start = lx.peek()[2]
             while lx.peek()[0] == "num":
-                coords.append(float(lx.next()[1]))
+                _, tok, tpos = lx.next()
+                try:
+                    coords.append(exact_float(tok))
+                except ValueError as exc:
+                    raise lx.fail(tpos, str(exc)) from None
             kind, text, pos = lx.peek()
             if not coords:
                 got = repr(text) if kind != "end" else "the end of the file"
