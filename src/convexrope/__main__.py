@@ -1,3 +1,5 @@
+"""``python -m convexrope``: the command line."""
+
 from .cli import main
 
 main()

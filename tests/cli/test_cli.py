@@ -15,15 +15,16 @@ import click
 import numpy as np
 import pytest
 from click.testing import CliRunner
+from paths import DATA, ROOT
 
 import convexrope
-from convexrope.io import documents as _json
 from convexrope import io as cio
-from convexrope.examples import YOKE
-from convexrope.cli import PROGRESS_MIN_VERTICES, Table, main
-from convexrope.examples import BRACKET
+from convexrope.cli import main
+from convexrope.cli._common import PROGRESS_MIN_VERTICES
+from convexrope.cli._output import Table
+from convexrope.examples import BRACKET, YOKE
+from convexrope.io import documents as _json
 
-from paths import DATA, ROOT
 NOTCH = [[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [2.0, 1.0], [0.0, 4.0]]
 HAS_GRASPS = importlib.util.find_spec("convexrope.grasp") is not None
 HAS_PLOT = importlib.util.find_spec("matplotlib") is not None
@@ -205,12 +206,12 @@ class _TTY(io.StringIO):
 
 
 def test_progress_on_a_terminal_and_quiet(monkeypatch):
-    from convexrope import cli
+    from convexrope.cli import _common
 
     two = ["a", "b"]
     monkeypatch.setattr(sys, "stderr", _TTY())
-    with click.Context(cli.main):  # a real progress bar on a terminal
-        assert list(cli._progress(two, "analysing", 10)) == two
+    with click.Context(main):  # a real progress bar on a terminal
+        assert list(_common.progress(two, "analysing", 10)) == two
     assert "analysing" in sys.stderr.getvalue()
 
     shown = []
@@ -219,20 +220,20 @@ def test_progress_on_a_terminal_and_quiet(monkeypatch):
         shown.append(kw["label"])
         return contextlib.nullcontext(items)
 
-    monkeypatch.setattr(cli.click, "progressbar", fake)
-    with click.Context(cli.main):
-        list(cli._progress(two, "analysing", 10))  # several polygons
+    monkeypatch.setattr(_common.click, "progressbar", fake)
+    with click.Context(main):
+        list(_common.progress(two, "analysing", 10))  # several polygons
         assert shown == ["analysing"]
-        list(cli._progress(["a"], "analysing", 10))  # short work: none
+        list(_common.progress(["a"], "analysing", 10))  # short work: none
         assert len(shown) == 1
-        list(cli._progress(["a"], "analysing", PROGRESS_MIN_VERTICES))  # one big polygon
+        list(_common.progress(["a"], "analysing", PROGRESS_MIN_VERTICES))  # one big polygon
         assert len(shown) == 2
-        cli._state().quiet = True
-        list(cli._progress(two, "analysing", 10))
+        _common.state().quiet = True
+        list(_common.progress(two, "analysing", 10))
         assert len(shown) == 2
     monkeypatch.setattr(sys, "stderr", io.StringIO())  # not a terminal: none
-    with click.Context(cli.main):
-        list(cli._progress(two, "analysing", 10**9))
+    with click.Context(main):
+        list(_common.progress(two, "analysing", 10**9))
     assert len(shown) == 2
 
 
