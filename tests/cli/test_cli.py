@@ -379,6 +379,20 @@ def test_grasps_gripper_options():
     run("grasps", "--example", "yoke", "--kind", "pinch", code=2)
 
 
+def test_one_gripper_option_set():
+    from convexrope.cli.parts import image_cmd, mesh_cmd
+
+    gripper = {"min_opening", "max_opening", "finger_length", "mu", "angle_tol", "top",
+               "grasp_kind"}
+    for name in ("grasps", "plot"):
+        assert gripper <= {p.name for p in main.commands[name].params}
+    for cmd in (mesh_cmd, image_cmd):
+        assert gripper <= {p.name for p in cmd.params}
+    angle = {c.name: next(p for p in c.params if p.name == "angle_tol").default
+             for c in (main.commands["grasps"], mesh_cmd, image_cmd)}
+    assert angle == {"grasps": 0.0, "mesh": pytest.approx(0.0057, abs=1e-4), "image": 3.0}
+
+
 @needs_grasps
 def test_grasps_several_polygons_and_errors():
     doc = doc_of(run("grasps", DATA / "parts.geojson", "--json", code=1))

@@ -14,6 +14,7 @@ Options are listed in ``--help`` in the order given here.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 from dataclasses import dataclass
@@ -40,7 +41,7 @@ def apply(f, options):
 def _packed(name: str, cls, options):
     """A decorator adding ``options`` and handing their values to the
     command as one ``cls`` keyword argument ``name``."""
-    fields = [f for f in cls.__dataclass_fields__]
+    fields = [f.name for f in dataclasses.fields(cls)]
 
     def deco(f):
         @functools.wraps(f)
