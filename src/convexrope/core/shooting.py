@@ -3,9 +3,9 @@
 The paper's ``shadow`` array (Sec. VI, Fig. 7) is replaced by exact "pocket"
 ray shooting on the chain under one of the two lids that the cardioid hull of
 the contact closes (see :func:`shoot`).  The chain scan
-(:func:`scan_chain`) and the order of two hits along a ray (:func:`before`,
+(:func:`scan_ray`) and the order of two hits along a ray (:func:`before`,
 :func:`crossing_first`) are the one ray-shooting engine of the package: the
-grasp planner's clearance and envelope kernels use them too.
+grasp planner's vertex-contact tip rays and pocket envelopes use them too.
 
 Kernels take arrays and scalars and never validate.
 """
@@ -74,15 +74,19 @@ def before(jx, jy, k1, a1x, a1y, b1x, b1y, k2, a2x, a2y, b2x, b2y):
 
 
 @jit
-def scan_chain(x, y, j, s, first, last):
-    """First hit, beyond p_j, of the ray from p_s through p_j with the chain
-    of edges (first, first+1), ..., (last-1, last) (indices cyclic; x[n] is
-    vertex 0 again).  Returns (kind, index, examined) as :func:`shoot`."""
+def scan_ray(x, y, ox, oy, qx, qy, hx, hy, first, last):
+    """First hit, strictly beyond the origin o, of the ray from o with
+    direction h - q, with the chain of edges (first, first+1), ...,
+    (last-1, last) (indices cyclic; x[n] is vertex 0 again).
+
+    Returns ``(kind, index, examined)``: kind 0 no hit, kind 2 the first hit
+    is vertex ``index``, kind 3 it is interior to edge ``(index, index+1)``;
+    ``examined`` counts the edges looked at.  The one chain scan of the
+    package: :func:`shoot` (the shadow of a contact, Sec. VI) and the
+    tip rays of the grasp planner's vertex contacts both run it.  Exact,
+    with degree-2 predicates only.
+    """
     n = x.shape[0] - 1
-    jx = x[j]
-    jy = y[j]
-    sx = x[s]
-    sy = y[s]
     best_kind = 0
     best = -1
     bax = 0.0
@@ -92,7 +96,8 @@ def scan_chain(x, y, j, s, first, last):
     a = first % n
     ax = x[a]
     ay = y[a]
-    oa = orient_xy(sx, sy, jx, jy, ax, ay)
+    # side of each vertex: sign of cross(h - q, p - o)
+    oa = cross_xy(qx, qy, hx, hy, ox, oy, ax, ay)
     examined = 0
     stop = last % n
     while True:
@@ -100,22 +105,22 @@ def scan_chain(x, y, j, s, first, last):
         bx = x[b]
         by = y[b]
         examined += 1
-        ob = orient_xy(sx, sy, jx, jy, bx, by)
+        ob = cross_xy(qx, qy, hx, hy, ox, oy, bx, by)
         kind = 0
         if oa == 0:
-            # vertex a on the line: a hit if beyond j
-            if dot_xy(jx, jy, ax, ay, sx, sy, jx, jy) > 0:
+            # vertex a on the line: a hit if beyond o
+            if dot_xy(ox, oy, ax, ay, qx, qy, hx, hy) > 0:
                 kind = 2
         elif oa != ob and ob != 0:
-            # proper crossing of the line; beyond j iff orient(a, b, j) and
-            # cross(b - a, j - s) have opposite signs
-            if orient_xy(ax, ay, bx, by, jx, jy) * cross_xy(
-                ax, ay, bx, by, sx, sy, jx, jy
+            # proper crossing of the line; beyond o iff orient(a, b, o) and
+            # cross(b - a, h - q) have opposite signs
+            if orient_xy(ax, ay, bx, by, ox, oy) * cross_xy(
+                ax, ay, bx, by, qx, qy, hx, hy
             ) < 0:
                 kind = 3
         if kind != 0:
             if best_kind == 0 or before(
-                jx, jy, kind, ax, ay, bx, by, best_kind, bax, bay, bbx, bby
+                ox, oy, kind, ax, ay, bx, by, best_kind, bax, bay, bbx, bby
             ):
                 best_kind = kind
                 best = a
@@ -126,9 +131,9 @@ def scan_chain(x, y, j, s, first, last):
         bb = b % n
         if bb == stop:
             # the chain's last vertex
-            if ob == 0 and dot_xy(jx, jy, bx, by, sx, sy, jx, jy) > 0:
+            if ob == 0 and dot_xy(ox, oy, bx, by, qx, qy, hx, hy) > 0:
                 if best_kind == 0 or before(
-                    jx, jy, 2, bx, by, bx, by, best_kind, bax, bay, bbx, bby
+                    ox, oy, 2, bx, by, bx, by, best_kind, bax, bay, bbx, bby
                 ):
                     best_kind = 2
                     best = bb
@@ -168,7 +173,8 @@ def shoot(x, y, j, s, s2):
     s), or the pocket of the CW rope segment (j, s2) over the chain j, ...,
     s2.  A ray from an end of a lid cannot cross the lid, and no other part
     of the boundary enters a pocket (it would cross the free lid), so the
-    first hit is on that chain: we examine its edges with exact predicates.
+    first hit is on that chain: :func:`scan_ray` examines its edges with
+    exact predicates, from p_j in the direction p_j - p_s.
     (Both cases occur: the chain s..j need not lie on one side of the line
     through s and j.)
     """
@@ -191,10 +197,10 @@ def shoot(x, y, j, s, s2):
         # the cardioid is straight at j: the ray runs along the lid to s2
         return 2, s2 % n, 0
     if s % n != jp and in_open_arc(jx, jy, x[jp], y[jp], sx, sy, sx, sy):
-        return scan_chain(x, y, j, s, s, jp)
+        return scan_ray(x, y, jx, jy, sx, sy, jx, jy, s, jp)
     if jn % n == s2 % n:  # pragma: no cover - guard, see the proof above
         return 1, j, 0
-    return scan_chain(x, y, j, s, jn, s2)
+    return scan_ray(x, y, jx, jy, sx, sy, jx, jy, jn, s2)
 
 
 @jit(nogil=True)
