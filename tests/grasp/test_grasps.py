@@ -7,8 +7,6 @@ import doctest
 import json
 import math
 import random
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -22,12 +20,16 @@ except ImportError:  # tests/ on sys.path
     import naive_grasps
     import polygons
 
-import convexrope
 from paths import DOCS
-from convexrope.grasp import _kernels as GK
-from convexrope.grasp import Contact, Grasp, Grasps, Gripper, Surfaces, grasps, iter_grasps
 
+import convexrope
+from convexrope.grasp import Contact, Grasp, Grasps, Gripper, Surfaces, codes, grasps, iter_grasps
+from convexrope.grasp import _envelope as KV
+from convexrope.grasp import _order as KO
 from convexrope.grasp import planner as GM  # noqa: E402
+from convexrope.grasp._bundles import envelope_work  # noqa: E402
+from convexrope.grasp._context import _context  # noqa: E402
+
 FIX = polygons.FIXTURES
 
 # --------------------------------------------------------------------------
@@ -197,13 +199,13 @@ def test_exact_fallback_is_exercised_and_agrees(monkeypatch):
     """On grid polygons many decisions are exact ties the float filter hands
     to the Fraction fallback; the results still agree with the oracle."""
     calls = []
-    orig = GM._resolve
+    orig = GM.resolve
 
-    def spy(ctx, gripper, a, b, v, ints):
-        calls.append(int((ints[:, GK.I_STATUS] == 2).sum()))
-        return orig(ctx, gripper, a, b, v, ints)
+    def spy(ctx, gripper, a, ints):
+        calls.append(int((ints[:, codes.I_STATUS] == codes.UNDECIDED).sum()))
+        return orig(ctx, gripper, a, ints)
 
-    monkeypatch.setattr(GM, "_resolve", spy)
+    monkeypatch.setattr(GM, "resolve", spy)
     for seed in range(12):
         rng = random.Random(seed)
         pts = polygons.degenerate(rng, rng.randint(6, 14))
@@ -637,33 +639,29 @@ def test_fingertips_follow_the_pose():
 def test_pocket_envelope_matches_linear_scan():
     """The polar envelopes answer a vertex contact's tip ray exactly as a scan
     of the whole pocket chain does."""
+    NONE = codes.NO_ENVELOPE
+
     @njit
-    def both(X, Y, nxt, prv, src_c, src_w, a_v, s_h, s_q):
-        n = X.shape[0]
-        buf = np.empty(n + 1, np.int64)
-        grp = np.full(n, -1, np.int64)
-        gv0 = np.empty(n + 1, np.int64)
-        sg0 = np.empty(n + 1, np.int64)
-        gv1 = np.empty(n + 1, np.int64)
-        sg1 = np.empty(n + 1, np.int64)
+    def both(P, W, a_v, s_h, s_q):
+        X = P.X
+        Y = P.Y
+        nxt = P.nxt
+        prv = P.prv
         bad = 0
         tot = 0
         for v in a_v:
-            G0, i0, G1, i1 = GK.vertex_envelopes(X, Y, nxt, prv, src_c, src_w, v, buf, grp,
-                                                 gv0, sg0, gv1, sg1)
+            G0, i0, G1, i1 = KV.vertex_envelopes(P, v, W)
             a = prv[v]
             b = nxt[v]
             for k in range(s_h.shape[0]):
                 for flip in range(2):
                     dq = s_q[k] if flip == 0 else s_h[k]
                     dh = s_h[k] if flip == 0 else s_q[k]
-                    if GK.rel_cmp(X[v], Y[v], X[a], Y[a], X[dq], Y[dq], X[dh], Y[dh],
+                    if KO.rel_cmp(X[v], Y[v], X[a], Y[a], X[dq], Y[dq], X[dh], Y[dh],
                                   X[v], Y[v], X[b], Y[b]) >= 0:
                         continue  # not in v's exterior wedge
-                    r1 = GK.vertex_end(X, Y, nxt, prv, src_c, src_w, v, dq, dh,
-                                       gv0, sg0, G0, i0, gv1, sg1, G1, i1)
-                    r2 = GK.vertex_end(X, Y, nxt, prv, src_c, src_w, v, dq, dh,
-                                       gv0, sg0, -1, -1, gv1, sg1, -1, -1)
+                    r1 = KV.vertex_end(P, v, dq, dh, W, G0, i0, G1, i1)
+                    r2 = KV.vertex_end(P, v, dq, dh, W, NONE, -1, NONE, -1)
                     tot += 1
                     if r1[0] != r2[0] or r1[1] != r2[1] or r1[2] != r2[2]:
                         bad += 1
@@ -678,9 +676,8 @@ def test_pocket_envelope_matches_linear_scan():
             pts = polygons.two_opt(rng, rng.randint(8, 25), size=60)
         else:
             pts = polygons.degenerate(rng, rng.randint(8, 25))
-        ctx = GM._context(convexrope.ropes(pts))
-        bad, tot = both(ctx.X, ctx.Y, ctx.nxt, ctx.prv, ctx.src_c, ctx.src_w, ctx.a_v,
-                        ctx.s_h, ctx.s_q)
+        ctx = _context(convexrope.ropes(pts))
+        bad, tot = both(ctx.P, envelope_work(ctx.n), ctx.A.vertex, ctx.S.head, ctx.S.source)
         assert bad == 0, pts
         total += tot
     assert total > 1000
@@ -694,21 +691,22 @@ def test_vertex_candidates_are_exactly_the_arc_stabbings():
         rng = random.Random(seed)
         pts = (polygons.random_star(rng, rng.randint(8, 40), radius=1000) if seed % 2
                else polygons.degenerate(rng, rng.randint(8, 25)))
-        ctx = GM._context(convexrope.ropes(pts))
-        X, Y = ctx.X, ctx.Y
+        ctx = _context(convexrope.ropes(pts))
+        X, Y = ctx.P.X, ctx.P.Y
+        A, S = ctx.A, ctx.S
         want = set()
-        for i in range(ctx.a_v.shape[0]):
-            v = int(ctx.a_v[i])
-            ref = int(ctx.prv[v])
-            lo = (int(ctx.a_l0[i]), int(ctx.a_l1[i]))
-            hi = (int(ctx.a_u0[i]), int(ctx.a_u1[i]))
+        for i in range(A.vertex.shape[0]):
+            v = int(A.vertex[i])
+            ref = int(ctx.P.prv[v])
+            lo = (int(A.lo_from[i]), int(A.lo_to[i]))
+            hi = (int(A.hi_from[i]), int(A.hi_to[i]))
             for k in range(ctx.m):
-                if ctx.s_sense[k] == ctx.a_sense[i]:
+                if S.sense[k] == A.sense[i]:
                     continue
-                d = (int(ctx.s_h[k]), int(ctx.s_q[k]))
-                below = GK.rel_cmp(X[v], Y[v], X[ref], Y[ref], X[lo[0]], Y[lo[0]], X[lo[1]],
+                d = (int(S.head[k]), int(S.source[k]))
+                below = KO.rel_cmp(X[v], Y[v], X[ref], Y[ref], X[lo[0]], Y[lo[0]], X[lo[1]],
                                    Y[lo[1]], X[d[0]], Y[d[0]], X[d[1]], Y[d[1]])
-                above = GK.rel_cmp(X[v], Y[v], X[ref], Y[ref], X[d[0]], Y[d[0]], X[d[1]],
+                above = KO.rel_cmp(X[v], Y[v], X[ref], Y[ref], X[d[0]], Y[d[0]], X[d[1]],
                                    Y[d[1]], X[hi[0]], Y[hi[0]], X[hi[1]], Y[hi[1]])
                 if below < 0 and above < 0:
                     want.add((k, v))
@@ -721,8 +719,11 @@ def test_vertex_candidates_are_exactly_the_arc_stabbings():
 
 
 def test_doctests():
-    res = doctest.testmod(GM, optionflags=doctest.NORMALIZE_WHITESPACE)
-    assert res.attempted > 0 and res.failed == 0
+    import convexrope.grasp as grasp_package
+
+    for mod in (grasp_package, GM):
+        res = doctest.testmod(mod, optionflags=doctest.NORMALIZE_WHITESPACE)
+        assert res.attempted > 0 and res.failed == 0, mod.__name__
 
 
 def test_docs_page_examples():
