@@ -225,8 +225,8 @@ def analyse_polygon(polygon, *, gripper=None, angle_tol=0.0, kinds=("squeeze", "
     (4, 'squeeze', 2.0)
     """
     from ..core.analysis import ropes
-    from ..grasp.planner import Gripper
-    from ..grasp.planner import grasps as find_grasps
+    from ..grasp import Gripper
+    from ..grasp import grasps as find_grasps
 
     r = ropes(polygon)
     gs = find_grasps(r, gripper if gripper is not None else Gripper(),

@@ -129,12 +129,6 @@ class ImageContour:
     ropes: object
     grasps: object
 
-    @property
-    def grasp_dicts(self) -> list:
-        """The JSON records of :attr:`grasps` (transitional: read
-        :attr:`grasps` instead)."""
-        return grasp_records(self.grasps)
-
     def to_dict(self) -> dict:
         """JSON-ready dict (schema ``$defs/image_contour``): ``ropes`` is the
         ropes record of a ``ropes`` document, ``grasps`` the planar grasp
@@ -321,12 +315,3 @@ def analyse_image(
     }
     return ImageAnalysis(name, tuple(mask.shape), img, mask, seg, s, unit, tuple(out),
                          tuple(msgs), opts, out[0].grasps.gripper)
-
-
-def figure(analysis: ImageAnalysis, **kw):
-    """Transitional name of :func:`convexrope.plotting.image_figure` (for the
-    command line until it calls that; not exported).  Figures belong to
-    :mod:`convexrope.plotting`, which this module never imports at import time."""
-    from ..plotting import image_figure
-
-    return image_figure(analysis, **kw)

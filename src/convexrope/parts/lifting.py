@@ -36,7 +36,7 @@ import numpy as np
 from .frames import PlaneFrame
 
 if TYPE_CHECKING:
-    from ..grasp.planner import Grasp
+    from ..grasp import Grasp
 
 __all__ = ["Grasp3D", "finger_points_2d", "grasps3d_arrays", "lift_grasp"]
 
@@ -208,14 +208,6 @@ class Grasp3D:
     axis: np.ndarray | None = None
     axis_range: tuple | None = None
     contact_faces: tuple | None = field(default=None, repr=False)
-
-    @property
-    def grasp(self) -> dict:
-        """The JSON record of :attr:`planar` (transitional: read
-        :attr:`planar` instead)."""
-        from ..io.documents import grasp_record
-
-        return grasp_record(self.planar)
 
     def to_dict(self) -> dict:
         """JSON-ready dict (schema ``$defs/grasp3d``); ``grasp_2d`` is the

@@ -370,12 +370,3 @@ def analyse_mesh(
         mesh=mesh,
         gripper=gripper,
     )
-
-
-def figure(analysis: MeshAnalysis, **kw):
-    """Transitional name of :func:`convexrope.plotting.mesh_figure` (for the
-    command line until it calls that; not exported).  Figures belong to
-    :mod:`convexrope.plotting`, which this module never imports at import time."""
-    from ..plotting import mesh_figure
-
-    return mesh_figure(analysis, **kw)

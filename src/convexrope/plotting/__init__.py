@@ -60,9 +60,6 @@ __all__ = [
     "require_matplotlib", "save",
 ]
 
-#: Former name of :func:`require_matplotlib`.
-_mpl = require_matplotlib
-
 
 def expand_kinds(kinds) -> list[str]:
     """Kinds with the shorthands ``all`` and ``trees`` expanded, in order."""
@@ -129,7 +126,7 @@ def figure(r, kinds=("polygon",), *, vertex=None, grasps=None, top=3, distinct=F
             plot_arcs(r, ax, labels=labels)
         elif kind == "grasps":
             if grasps is None:
-                from ..grasp.planner import grasps as find_grasps
+                from ..grasp import grasps as find_grasps
 
                 grasps = find_grasps(r, **grasp_kw)
             plot_grasps(grasps, ax, ropes=r, top=top, labels=labels, distinct=distinct)
