@@ -39,7 +39,9 @@ def test_validate_false_skips_only_simplicity():
     bow = [(0, 0), (2, 2), (2, 0), (0, 2)]
     with pytest.raises(InvalidPolygonError):
         convexrope.ropes(bow)
-    convexrope.ropes(bow, validate=False)  # trusted input: no simplicity check
+    # without the sweep the result is still certified (tests/core/test_consistency.py)
+    with pytest.raises(InvalidPolygonError, match="cannot be simple"):
+        convexrope.ropes(bow, validate=False)
     with pytest.raises(InvalidPolygonError, match="same point"):
         convexrope.ropes([(0, 0), (1, 0), (1, 0), (0, 1)], validate=False)
 

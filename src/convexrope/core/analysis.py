@@ -14,6 +14,7 @@ import numpy as np
 from ..config import PARALLEL_MIN_N
 from ..errors import InvalidPolygonError
 from . import _assemble as A
+from .consistency import ring_fault
 from .result import STAT_NAMES, Ropes, Shadow, _ro
 from .rope_pass import N_STATS, rope_pass
 from .shooting import shoot_all
@@ -36,8 +37,12 @@ def ropes(vertices, *, validate: bool = True) -> Ropes:
         visibility; their number is kept in ``holes_ignored``).
     validate : bool, default True
         Check that the ring is simple (exact, O(n log n)).  With ``False``
-        that check is skipped (for trusted input); coercion, finiteness,
-        repeated vertices and orientation are always checked.
+        that sweep is skipped (for trusted input); coercion, finiteness,
+        repeated vertices and orientation are always checked, and the result
+        is certified by cheaper necessary conditions (the boundary winds
+        once, the hull is the vertices' convex hull;
+        :mod:`convexrope.core.consistency`), so a ring that cannot be simple
+        raises instead of giving a meaningless answer.
 
     Returns
     -------
@@ -76,7 +81,9 @@ def ropes(vertices, *, validate: bool = True) -> Ropes:
         result = None
         if fault is None:
             try:
-                result = _analyse(prep)
+                result = _analyse(prep, certify=not validate)
+            except InvalidPolygonError:
+                raise
             except ValueError as exc:  # raised by the kernels on non-simple input
                 raise InvalidPolygonError(
                     f"{exc}; the analysis needs a simple polygon (run with validate=True "
@@ -132,7 +139,10 @@ def _pair(f, args_a, args_b, threads):
     return ra, fut.result()
 
 
-def _analyse(prep: Prepared, threads: bool | None = None) -> Ropes:
+def _analyse(prep: Prepared, threads: bool | None = None, certify: bool = False) -> Ropes:
+    """The passes on a prepared polygon.  With ``certify`` (the ring was not
+    swept for simplicity) the rope pass's hull and the boundary's winding are
+    checked first (:mod:`convexrope.core.consistency`)."""
     n = prep.n
     order = prep.order
     if threads is None:
@@ -146,6 +156,14 @@ def _analyse(prep: Prepared, threads: bool | None = None) -> Ropes:
     (src_p, hull_p), (src_q, _) = _pair(
         rope_pass, (prep.x, prep.y, st_ccw), (prep.xq, prep.yq, st_cw), threads
     )
+    corner = A.hull_corners(prep.x, prep.y, hull_p)
+    if certify:
+        why = ring_fault(prep.x, prep.y, hull_p[corner], order)
+        if why is not None:
+            raise InvalidPolygonError(
+                f"the polygon cannot be simple: {why} (validate=True names the edges "
+                "that meet)"
+            )
     ccw, cw, vis, js = A.contacts(prep.x, prep.y, src_p, src_q)
     jq = (n - js) % n
     (kind_c, idx_c), (kind_w, idx_w) = _pair(
@@ -163,7 +181,6 @@ def _analyse(prep: Prepared, threads: bool | None = None) -> Ropes:
         prep.inv[0], prep.inv[1], order, prep.input_ccw, ccw, cw, vis, js,
         kind_c, idx_c, kind_w, idx_w,
     )
-    corner = A.hull_corners(prep.x, prep.y, hull_p)
     hb = order[hull_p]
     shadows = [
         Shadow(_ro(sh_edge[k]), _ro(sh_vertex[k]), _ro(sh_point[k]), _ro(sh_clear[k]))
