@@ -7,21 +7,17 @@ and must be deliberate (regenerate the files in the same commit).
 
 from __future__ import annotations
 
-import os
 import sys
-from pathlib import Path
 
 import pytest
 from click.testing import CliRunner
+from paths import DATA, ROOT
 
 from convexrope.cli import main
-
-from paths import DATA, ROOT
 
 GOLDEN = DATA / "golden"
 sys.path.insert(0, str(GOLDEN))
 from make_golden import commands  # noqa: E402
-
 
 
 @pytest.mark.parametrize(("name", "args"), commands(), ids=[c[0] for c in commands()])
