@@ -145,17 +145,23 @@ def _nearer_pos(X, Y, v, chain, i1, i2):
     return crossing_first(X[v], Y[v], X[a1], Y[a1], X[b1], Y[b1], X[a2], Y[a2], X[b2], Y[b2])
 
 
+@jit(inline="always")
+def _heap_swap(heap, pos, i, k):
+    """Swap heap slots i and k, keeping ``pos`` (edge -> slot) in step."""
+    e = heap[i]
+    heap[i] = heap[k]
+    heap[k] = e
+    pos[heap[i]] = i
+    pos[heap[k]] = k
+
+
 @jit
 def _heap_up_pos(X, Y, v, chain, heap, pos, k):
     """Sift heap[k] up; ``pos`` maps an edge to its heap slot."""
     while k > 0:
         p = (k - 1) >> 1
         if _nearer_pos(X, Y, v, chain, heap[k], heap[p]):
-            e = heap[k]
-            heap[k] = heap[p]
-            heap[p] = e
-            pos[heap[k]] = k
-            pos[heap[p]] = p
+            _heap_swap(heap, pos, k, p)
             k = p
         else:
             break
@@ -171,11 +177,7 @@ def _heap_down_pos(X, Y, v, chain, heap, pos, k, size):
         if c + 1 < size and _nearer_pos(X, Y, v, chain, heap[c + 1], heap[c]):
             c += 1
         if _nearer_pos(X, Y, v, chain, heap[c], heap[k]):
-            e = heap[k]
-            heap[k] = heap[c]
-            heap[c] = e
-            pos[heap[k]] = k
-            pos[heap[c]] = c
+            _heap_swap(heap, pos, k, c)
             k = c
         else:
             break

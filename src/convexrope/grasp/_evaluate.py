@@ -135,6 +135,15 @@ def _le_end(X, Y, y, ek, ea, eb, o, dq, dh):
 
 
 @jit(inline="always")
+def _unsure_bit(test, bit):
+    """-1 if a filtered test failed (reject), else the undecided bit it sets:
+    ``bit`` if the filter could not tell, 0 if it held."""
+    if test == TEST_FALSE:
+        return -1
+    return bit if test == TEST_UNSURE else 0
+
+
+@jit(inline="always")
 def _lam(PX, PY, r, ux, uy, x):
     """Depth of vertex x along u, from p_r (floats)."""
     return (PX[x] - PX[r]) * ux + (PY[x] - PY[r]) * uy
@@ -403,31 +412,27 @@ def evaluate(P, S, G, C, W, F, IN):
         if min_o > 0.0 or max_o < np.inf:
             sep = np.sqrt((PX[h1] - PX[h0]) ** 2 + (PY[h1] - PY[h0]) ** 2) * scale
             if min_o > 0.0:
-                tst = _opening_test(width, min_o, sep)
-                if tst == TEST_FALSE:
+                bit = _unsure_bit(_opening_test(width, min_o, sep), UNSURE_MIN_OPENING)
+                if bit < 0:
                     continue
-                if tst == TEST_UNSURE:
-                    unc |= UNSURE_MIN_OPENING
+                unc |= bit
             if max_o < np.inf:
-                tst = _opening_test(max_o, width, sep)
-                if tst == TEST_FALSE:
+                bit = _unsure_bit(_opening_test(max_o, width, sep), UNSURE_MAX_OPENING)
+                if bit < 0:
                     continue
-                if tst == TEST_UNSURE:
-                    unc |= UNSURE_MAX_OPENING
+                unc |= bit
         # depth ranges overlap (exact, except undecided crossing ends):
         # first the test that needs no vertex ray
         if k1 != END_PENDING:
-            e1 = _le_end(X, Y, st0, k1, a1, b1, h1, d1q, d1h)
-            if e1 == TEST_FALSE:
+            bit = _unsure_bit(_le_end(X, Y, st0, k1, a1, b1, h1, d1q, d1h), UNSURE_END1)
+            if bit < 0:
                 continue
-            if e1 == TEST_UNSURE:
-                unc |= UNSURE_END1
+            unc |= bit
         if k0 != END_PENDING:
-            e2 = _le_end(X, Y, st1, k0, a0, b0, h0, d0q, d0h)
-            if e2 == TEST_FALSE:
+            bit = _unsure_bit(_le_end(X, Y, st1, k0, a0, b0, h0, d0q, d0h), UNSURE_END0)
+            if bit < 0:
                 continue
-            if e2 == TEST_UNSURE:
-                unc |= UNSURE_END0
+            unc |= bit
         if isv:
             if v != env_v:
                 env_v = v
@@ -453,18 +458,13 @@ def evaluate(P, S, G, C, W, F, IN):
             IN[t, I_VEB] = vb
             if k1 == END_PENDING:
                 k1, a1, b1 = vk, va, vb
-                e1 = _le_end(X, Y, st0, k1, a1, b1, h1, d1q, d1h)
-                if e1 == TEST_FALSE:
-                    continue
-                if e1 == TEST_UNSURE:
-                    unc |= UNSURE_END1
+                bit = _unsure_bit(_le_end(X, Y, st0, k1, a1, b1, h1, d1q, d1h), UNSURE_END1)
             else:
                 k0, a0, b0 = vk, va, vb
-                e2 = _le_end(X, Y, st1, k0, a0, b0, h0, d0q, d0h)
-                if e2 == TEST_FALSE:
-                    continue
-                if e2 == TEST_UNSURE:
-                    unc |= UNSURE_END0
+                bit = _unsure_bit(_le_end(X, Y, st1, k0, a0, b0, h0, d0q, d0h), UNSURE_END0)
+            if bit < 0:
+                continue
+            unc |= bit
         lam_st0 = _lam(PX, PY, r, ux, uy, st0)
         lam_st1 = _lam(PX, PY, r, ux, uy, st1)
         tmin = max(lam_st0, lam_st1)

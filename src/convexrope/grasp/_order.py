@@ -35,11 +35,10 @@ def _half(ax, ay, bx, by):
 
 
 @jit(inline="always")
-def dir_cmp(ax, ay, bx, by, cx, cy, dx, dy):
-    """Exact comparison of the angles, in [0, 2 pi), of b - a and d - c:
-    -1 (first is smaller), 0 (same direction), +1."""
-    h1 = _half(ax, ay, bx, by)
-    h2 = _half(cx, cy, dx, dy)
+def _cmp_in_halves(h1, h2, ax, ay, bx, by, cx, cy, dx, dy):
+    """Order of the directions b - a and d - c, which lie in the half-planes
+    h1 and h2 of the same reference: by half-plane, then within one by the
+    sign of their cross product.  -1, 0, +1."""
     if h1 != h2:
         return -1 if h1 < h2 else 1
     s = cross_xy(ax, ay, bx, by, cx, cy, dx, dy)
@@ -48,6 +47,14 @@ def dir_cmp(ax, ay, bx, by, cx, cy, dx, dy):
     if s < 0:
         return 1
     return 0
+
+
+@jit(inline="always")
+def dir_cmp(ax, ay, bx, by, cx, cy, dx, dy):
+    """Exact comparison of the angles, in [0, 2 pi), of b - a and d - c:
+    -1 (first is smaller), 0 (same direction), +1."""
+    return _cmp_in_halves(_half(ax, ay, bx, by), _half(cx, cy, dx, dy),
+                          ax, ay, bx, by, cx, cy, dx, dy)
 
 
 @jit(inline="always")
@@ -67,16 +74,9 @@ def _rel_half(rax, ray, rbx, rby, ax, ay, bx, by):
 def rel_cmp(rax, ray, rbx, rby, ax, ay, bx, by, cx, cy, dx, dy):
     """Exact comparison of the CCW angles, measured from the reference
     direction rb - ra, of b - a and d - c: -1, 0, +1."""
-    h1 = _rel_half(rax, ray, rbx, rby, ax, ay, bx, by)
-    h2 = _rel_half(rax, ray, rbx, rby, cx, cy, dx, dy)
-    if h1 != h2:
-        return -1 if h1 < h2 else 1
-    s = cross_xy(ax, ay, bx, by, cx, cy, dx, dy)
-    if s > 0:
-        return -1
-    if s < 0:
-        return 1
-    return 0
+    return _cmp_in_halves(_rel_half(rax, ray, rbx, rby, ax, ay, bx, by),
+                          _rel_half(rax, ray, rbx, rby, cx, cy, dx, dy),
+                          ax, ay, bx, by, cx, cy, dx, dy)
 
 
 @jit

@@ -272,11 +272,6 @@ def vertex_arcs(P):
     """
     X = P.X
     Y = P.Y
-    nxt = P.nxt
-    prv = P.prv
-    visible = P.visible
-    src_c = P.src_c
-    src_w = P.src_w
     n = X.shape[0]
     cap = 2 * n
     av = np.empty(cap, np.int64)
@@ -287,16 +282,16 @@ def vertex_arcs(P):
     u1 = np.empty(cap, np.int64)
     k = 0
     for v in range(n):
-        if not visible[v]:
+        if not P.visible[v]:
             continue
-        a = prv[v]
-        b = nxt[v]
+        a = P.prv[v]
+        b = P.nxt[v]
         vx = X[v]
         vy = Y[v]
         if orient_xy(X[a], Y[a], vx, vy, X[b], Y[b]) <= 0:
             continue  # reflex or flat: no line supports the polygon at v alone
-        s = src_c[v]
-        s2 = src_w[v]
+        s = P.src_c[v]
+        s2 = P.src_w[v]
         # reference direction dir(v-) = v -> a; all candidates lie in the
         # exterior wedge (dir(v-), dir(v+)), of angle > pi.
         # ccw: lower d0 = v -> s, upper = min(d1 = v -> s2, -dir(v+) = b -> v)
