@@ -388,6 +388,7 @@ def section_speed(sizes, budget, seed, log):
             t0 = time.perf_counter()
             simple = is_simple(P)
             t_chk = time.perf_counter() - t0
+            t_cert = _certificate_time(P, budget / 4)
             if not simple:
                 raise RuntimeError(f"{fam_name} n={n} is not simple")
             r = ropes(P, validate=False)
@@ -405,7 +406,7 @@ def section_speed(sizes, budget, seed, log):
             ks = "/".join(str(res[k][1]) for k in ("ropes", "ropes_nv", "shapely", "melkman"))
             rows.append([
                 f"{n:,}", fmt(ns["ropes"]), fmt(ns["ropes_nv"]), fmt(ns["shapely"]),
-                fmt(ns["melkman"]), fmt(t_chk / n * 1e9), ks,
+                fmt(ns["melkman"]), fmt(t_chk / n * 1e9), fmt(t_cert / n * 1e9), ks,
                 f"{h_ropes} / {vis:,}",
                 fmt((st["ccw"]["turns"] + st["cw"]["turns"]) / n, 2),
                 fmt(st["shadow"]["pocket_edges"] / n, 2),
@@ -420,7 +421,8 @@ def section_speed(sizes, budget, seed, log):
             del P
         out += [f"### {fam_name}", "",
                 table(["n", "ropes(P)", "ropes(P, validate=False)", "shapely Polygon+convex_hull",
-                       "numba Melkman", "find_intersection alone", "k (runs)",
+                       "numba Melkman", "find_intersection alone", "certificate alone",
+                       "k (runs)",
                        "hull corners / visible", "turns/n (CCW+CW)", "pocket edges/n"],
                       rows), "",
                 table(["n", "ropes(validate=False) / shapely", "ropes(P) / shapely",
@@ -428,7 +430,10 @@ def section_speed(sizes, budget, seed, log):
     out.append("All times in ns per vertex; best of k runs (k adaptive, shown as "
                "ropes/ropes-nv/shapely/Melkman).  `find_intersection alone` is one run of "
                "the exact simplicity check that `validate=True` adds (first call at that "
-               "size, so it includes page faults).  `ropes` runs its two passes on two "
+               "size, so it includes page faults); `certificate alone` is the check that "
+               "`validate=False` runs instead (`convexrope.core.consistency`: winding, "
+               "hull order, convexity and containment; best of k), included in the "
+               "`validate=False` column.  `ropes` runs its two passes on two "
                "threads for n >= 20,000.")
     if notes:
         out += ["", "Notes:", ""] + [f"- {s}" for s in notes]
@@ -469,7 +474,7 @@ def _run_child(code, args, env, timeout=900):
 
 def _src_state():
     return {str(p.relative_to(ROOT)): p.stat().st_mtime_ns
-            for p in sorted((SRC / "convexrope").glob("*.py"))}
+            for p in sorted((SRC / "convexrope").rglob("*.py"))}
 
 
 def _cache_files(d):
@@ -582,6 +587,20 @@ def section_turns(sizes, seed, log, max_trials=20):
             "uniform points; `2-opt untangled` = random tour on uniform points with crossings "
             "removed by 2-opt moves (n <= 1000 only, it is slow).", ""]
     return out
+
+
+def _certificate_time(P, budget):
+    """Best time of the ``validate=False`` certificate alone (internal API)."""
+    from convexrope.core import _assemble
+    from convexrope.core import rope_pass as K
+    from convexrope.core.consistency import ring_fault_kernel
+    from convexrope.core.validate import prepare
+
+    prep = prepare(P, validate=False)
+    _, hull = K.rope_pass(prep.x, prep.y, np.zeros(K.N_STATS, np.int64))
+    corners = hull[_assemble.hull_corners(prep.x, prep.y, hull)]
+    t, _ = best_of(lambda: ring_fault_kernel(prep.x, prep.y, corners), budget, kmin=2, kmax=20)
+    return t
 
 
 def _rope_pass_time(P):
