@@ -79,7 +79,13 @@ def draw_grasp(ax, r, g, color, rank: int | None = None, finger_length=math.inf,
 
 def distinct_grasps(gs) -> list:
     """The grasps with a pair of contacts not seen before, in order: drops
-    the same grasp approached from the opposite side."""
+    the same grasp approached from the opposite side.
+
+    >>> import convexrope
+    >>> gs = convexrope.grasps([(0, 0), (4, 0), (4, 2), (0, 2)])
+    >>> len(gs), len(distinct_grasps(gs))  # each pair of sides from both sides
+    (4, 2)
+    """
     seen = set()
     out = []
     for g in gs:
@@ -91,7 +97,12 @@ def distinct_grasps(gs) -> list:
 
 
 def grasp_label(rank: int, g) -> str:
-    """The legend entry of the grasp of rank ``rank``: kind, surfaces, width."""
+    """The legend entry of the grasp of rank ``rank``: kind, surfaces, width.
+
+    >>> import convexrope
+    >>> grasp_label(1, convexrope.grasps([(0, 0), (4, 0), (4, 2), (0, 2)])[0])
+    '#1 squeeze (edge-edge), width 2'
+    """
     surf = "-".join(c.surface for c in g.contacts)
     return f"#{rank} {g.kind} ({surf}), width {float(g.width):.3g}"
 
