@@ -12,7 +12,8 @@ from __future__ import annotations
 
 from numba import njit
 
-__all__ = ["jit", "PARALLEL_MIN_N", "MIN_RELATIVE_MAGNITUDE", "DEFAULT_TOLERANCE"]
+__all__ = ["jit", "PARALLEL_MIN_N", "MIN_RELATIVE_MAGNITUDE", "DEFAULT_TOLERANCE",
+           "MAX_NESTING", "FLATTEN_POINTS_PER_BYTE", "FLATTEN_MIN_POINTS", "MAX_CSV_FIELD"]
 
 #: Polygons with at least this many vertices run the simplicity sweep and the
 #: CW pass on a second thread (the kernels release the GIL).
@@ -26,6 +27,23 @@ MIN_RELATIVE_MAGNITUDE = 2.0**-400
 #: distance, in the file's own drawing units, between a curve and the chain
 #: of segments that replaces it.
 DEFAULT_TOLERANCE = 0.01
+
+# Resource limits of the readers (documented in docs/formats.md).
+
+#: Deepest nesting a reader follows: SVG elements, JSON arrays and objects,
+#: WKT and WKB geometry collections.  Real files nest a few levels; deeper
+#: input is refused with an error naming the place, never a RecursionError.
+MAX_NESTING = 256
+
+#: Curve flattening (SVG curves and arcs, DXF bulges, arcs and splines) may
+#: produce this many points per byte of the file, and at least
+#: :data:`FLATTEN_MIN_POINTS` in all: a tiny tolerance or a huge curve is
+#: refused with an error instead of filling the memory.
+FLATTEN_POINTS_PER_BYTE = 100
+FLATTEN_MIN_POINTS = 100_000
+
+#: Longest CSV field, in characters (Python's csv module default).
+MAX_CSV_FIELD = 131_072
 
 _FORBIDDEN = ("fastmath", "cache", "parallel")
 

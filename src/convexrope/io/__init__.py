@@ -181,6 +181,9 @@ def parse(
             f"reading {f.title} needs {f.module}: pip install 'convexrope[{f.extra}]'")
     s = parse_scale(scale)
     records, notes = f.reader(raw, name, tolerance=tolerance)
+    if not records:  # only skipped geometries (null, EMPTY): nothing to analyse is an error
+        why = "; ".join(n[len(name) + 2:] if n.startswith(f"{name}: ") else n for n in notes)
+        raise ParseError(f"no polygon to analyse{f' ({why})' if why else ''}", source=name)
     if f.name in _CLOSED_RING_FORMATS:
         for r in records:  # the repeated closing point is the format's convention
             v = r.vertices

@@ -13,6 +13,8 @@ from __future__ import annotations
 import math
 import re
 
+from ._flatten import Flattening, cubic, quad
+
 _NUM = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
 Matrix = tuple[float, float, float, float, float, float]
 IDENTITY: Matrix = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
@@ -88,35 +90,16 @@ def parse_transform(text: str) -> Matrix:
 # --------------------------------------------------------------------------
 # Flattening
 # --------------------------------------------------------------------------
-def _cubic(p0, p1, p2, p3, tol):
-    d = max(math.hypot(p0[0] - 2 * p1[0] + p2[0], p0[1] - 2 * p1[1] + p2[1]),
-            math.hypot(p1[0] - 2 * p2[0] + p3[0], p1[1] - 2 * p2[1] + p3[1]))
-    # |B''| <= 6 d; a chord over a parameter step h deviates <= |B''| h^2 / 8.
-    n = max(1, math.ceil(math.sqrt(0.75 * d / tol))) if d > 0 else 1
-    out = []
-    for k in range(1, n + 1):
-        t = k / n
-        s = 1 - t
-        out.append((s**3 * p0[0] + 3 * s * s * t * p1[0] + 3 * s * t * t * p2[0] + t**3 * p3[0],
-                    s**3 * p0[1] + 3 * s * s * t * p1[1] + 3 * s * t * t * p2[1] + t**3 * p3[1]))
-    return out
+#: Radii and chords between this and its inverse are computed with the plain
+#: formulas of the SVG specification; beyond, with ratios.
+_MODERATE = 1e-100
 
 
-def _quad(p0, p1, p2, tol):
-    d = math.hypot(p0[0] - 2 * p1[0] + p2[0], p0[1] - 2 * p1[1] + p2[1])
-    n = max(1, math.ceil(math.sqrt(d / (4 * tol)))) if d > 0 else 1
-    out = []
-    for k in range(1, n + 1):
-        t = k / n
-        s = 1 - t
-        out.append((s * s * p0[0] + 2 * s * t * p1[0] + t * t * p2[0],
-                    s * s * p0[1] + 2 * s * t * p1[1] + t * t * p2[1]))
-    return out
-
-
-def _arc(m: Matrix, p0, rx, ry, phi_deg, large, sweep, p1, tol):
+def _arc(m: Matrix, p0, rx, ry, phi_deg, large, sweep, p1, fl: Flattening):
     """Elliptical arc (SVG endpoint form, in local coordinates) flattened, the
-    points transformed by ``m``; ``tol`` is in user units."""
+    points transformed by ``m``; the tolerance is in user units.  Radii are
+    used only through ratios, so no square overflows (radius 1e300) or
+    underflows."""
     if p0 == p1:
         return []
     rx, ry = abs(rx), abs(ry)
@@ -127,13 +110,32 @@ def _arc(m: Matrix, p0, rx, ry, phi_deg, large, sweep, p1, tol):
     dx, dy = (p0[0] - p1[0]) / 2, (p0[1] - p1[1]) / 2
     x1 = co * dx + si * dy
     y1 = -si * dx + co * dy
-    lam = (x1 / rx) ** 2 + (y1 / ry) ** 2
-    if lam > 1:
-        rx *= math.sqrt(lam)
-        ry *= math.sqrt(lam)
-    num = rx * rx * ry * ry - rx * rx * y1 * y1 - ry * ry * x1 * x1
-    den = rx * rx * y1 * y1 + ry * ry * x1 * x1
-    coef = math.sqrt(max(num / den, 0.0)) if den else 0.0
+    if _MODERATE < min(rx, ry) and max(rx, ry, abs(x1), abs(y1)) < 1 / _MODERATE:
+        lam = (x1 / rx) ** 2 + (y1 / ry) ** 2
+        if lam > 1:
+            rx *= math.sqrt(lam)
+            ry *= math.sqrt(lam)
+        num = rx * rx * ry * ry - rx * rx * y1 * y1 - ry * ry * x1 * x1
+        den = rx * rx * y1 * y1 + ry * ry * x1 * x1
+        coef = math.sqrt(max(num / den, 0.0)) if den else 0.0
+    else:
+        # radii or chord near the ends of the float range: the same centre,
+        # written with ratios so that no square overflows or underflows
+        h = math.hypot(x1 / rx, y1 / ry)  # the square root of the spec's lambda
+        if h > 1:  # radii too small for the chord: scale them up (SVG 2, F.6.6)
+            rx, ry = math.hypot(x1, y1 * (rx / ry)), math.hypot(x1 * (ry / rx), y1)
+            h = 1.0
+        if not (math.isfinite(rx) and math.isfinite(ry)) or rx == 0 or ry == 0:
+            return [_apply(m, *p1)]  # degenerate beyond float range: the chord
+        if not large:
+            # a minor arc whose sagitta is within the tolerance is its chord
+            # (radius 1e300 through two near points); in local units
+            q = min(1.0, math.hypot(dx, dy) / min(rx, ry))
+            sag = min(rx, ry) * q * q / (1.0 + math.sqrt(max(0.0, 1.0 - q * q)))
+            if sag * _norm(m) <= fl.tol:
+                return [_apply(m, *p1)]
+        # (rx^2 ry^2 - rx^2 y1^2 - ry^2 x1^2) / (rx^2 y1^2 + ry^2 x1^2) = 1/lam - 1
+        coef = math.sqrt(max(1.0 / (h * h) - 1.0, 0.0)) if h > 0 else 0.0
     if large == sweep:
         coef = -coef
     cxp = coef * rx * y1 / ry
@@ -151,8 +153,14 @@ def _arc(m: Matrix, p0, rx, ry, phi_deg, large, sweep, p1, tol):
     elif sweep and dt < 0:
         dt += 2 * math.pi
     r = max(rx, ry) * _norm(m)
-    step = 2 * math.acos(max(-1.0, 1 - tol / r)) if r > tol else math.pi / 2
-    n = max(1, math.ceil(abs(dt) / step))
+    tol = fl.tol
+    if r <= tol:
+        step = math.pi / 2
+    elif tol / r > 1e-12:
+        step = 2 * math.acos(max(-1.0, 1 - tol / r))
+    else:  # acos(1 - e) = sqrt(2 e) (1 + e/12 + ...): 1 - e would round to 1
+        step = 2 * math.sqrt(2 * (tol / r))
+    n = fl.take(abs(dt) / step if step > 0 else math.inf, "an elliptical arc")
     out = []
     for k in range(1, n + 1):
         t = t1 + dt * k / n
@@ -187,7 +195,7 @@ def _path_tokens(d: str):
     return toks
 
 
-def parse_path(d: str, m: Matrix, tol: float) -> list[list[tuple[float, float]]]:
+def parse_path(d: str, m: Matrix, fl: Flattening) -> list[list[tuple[float, float]]]:
     """Subpaths of SVG path data ``d``, flattened, in user coordinates."""
     toks = _path_tokens(d or "")
     if toks and toks[0][0] not in ("M", "m"):
@@ -296,7 +304,7 @@ def parse_path(d: str, m: Matrix, tol: float) -> list[list[tuple[float, float]]]
                 c2 = (ox + a[0], oy + a[1])
                 end = (ox + a[2], oy + a[3])
             pts = [_apply(m, *p) for p in (cur, c1, c2, end)]
-            sub += _cubic(*pts, tol)
+            sub += cubic(*pts, fl)
             prev_ctrl = c2
             cur = end
         elif lower in "qt":
@@ -308,12 +316,12 @@ def parse_path(d: str, m: Matrix, tol: float) -> list[list[tuple[float, float]]]
                     if prev_cmd in "qt" and prev_ctrl else cur
                 end = (ox + a[0], oy + a[1])
             pts = [_apply(m, *p) for p in (cur, c1, end)]
-            sub += _quad(*pts, tol)
+            sub += quad(*pts, fl)
             prev_ctrl = c1
             cur = end
         elif lower == "a":
             end = (ox + a[5], oy + a[6])
-            sub += _arc(m, cur, a[0], a[1], a[2], bool(a[3]), bool(a[4]), end, tol)
+            sub += _arc(m, cur, a[0], a[1], a[2], bool(a[3]), bool(a[4]), end, fl)
             prev_ctrl = None
             cur = end
         prev_cmd = lower

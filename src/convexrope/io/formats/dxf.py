@@ -9,7 +9,9 @@ are skipped (open polylines are listed in the notes).
 
 from __future__ import annotations
 
+import contextlib
 import io as _io
+import logging
 import math
 import re
 
@@ -20,6 +22,7 @@ from ._base import (
     as_vertices,
     drop_repeats,
 )
+from ._flatten import Flattening, flatten_path
 
 
 def _ezdxf():
@@ -29,7 +32,34 @@ def _ezdxf():
     return ezdxf
 
 
+@contextlib.contextmanager
+def _ezdxf_log_as_notes(notes: list, source: str):
+    """ezdxf's log messages (recovering a damaged file, ...) become notes of
+    the read instead of lines on the caller's standard error."""
+    log = logging.getLogger("ezdxf")
+
+    class _ToNotes(logging.Handler):
+        def emit(self, record):
+            notes.append(f"{source}: ezdxf: {record.getMessage()}")
+
+    handler = _ToNotes(logging.WARNING)
+    saved = log.propagate
+    log.addHandler(handler)
+    log.propagate = False
+    try:
+        yield
+    finally:
+        log.removeHandler(handler)
+        log.propagate = saved
+
+
 def read_dxf_bytes(data: bytes, source: str, tolerance: float = 0.01, **_):
+    notes: list[str] = []
+    with _ezdxf_log_as_notes(notes, source):
+        return _read_dxf(data, source, tolerance, notes)
+
+
+def _read_dxf(data: bytes, source: str, tolerance: float, notes: list):
     ezdxf = _ezdxf()
     from ezdxf import path as ezpath
     from ezdxf import recover
@@ -49,7 +79,7 @@ def read_dxf_bytes(data: bytes, source: str, tolerance: float = 0.01, **_):
         raise ParseError(f"invalid DXF: {exc} (expected a DXF drawing)", source=source) \
             from None
     records: list[PolygonRecord] = []
-    notes: list[str] = []
+    fl = Flattening(tolerance, len(data))
     msp = doc.modelspace()
     for e in msp.query("LWPOLYLINE POLYLINE"):
         kind = e.dxftype()
@@ -66,7 +96,7 @@ def read_dxf_bytes(data: bytes, source: str, tolerance: float = 0.01, **_):
             continue
         try:
             p = ezpath.make_path(e)
-            pts = [(float(v.x), float(v.y)) for v in p.flattening(distance=tolerance)]
+            pts = flatten_path(p, fl, f"{kind} #{handle}")
         except Exception as exc:  # noqa: BLE001 - ezdxf raises many kinds
             records.append(PolygonRecord(
                 as_vertices([]), name=name, source=source, index=len(records),

@@ -12,7 +12,9 @@ from __future__ import annotations
 import json
 import json.decoder
 import json.scanner
+import re
 
+from ...config import MAX_NESTING
 from ..documents import dumps, polygons_document
 from ._base import (
     ParseError,
@@ -72,7 +74,30 @@ def load_json(data: bytes, source: str, expected: str = "JSON"):
             f"invalid JSON: {exc.msg} (expected {expected})",
             source=source, line=exc.lineno, column=exc.colno,
         ) from None
+    except RecursionError:
+        raise _too_deep(text, source) from None
     return text, value
+
+
+_STRUCTURE = re.compile(r'"(?:[^"\\]|\\.)*"|[\[\]{}]')
+
+
+def _too_deep(text: str, source: str) -> ParseError:
+    """The error for JSON nested past :data:`~convexrope.config.MAX_NESTING`,
+    at the bracket that passes it (strings skipped)."""
+    depth = 0
+    for m in _STRUCTURE.finditer(text):
+        c = m.group()
+        if c in "[{":
+            depth += 1
+            if depth > MAX_NESTING:
+                line, col = line_col(text, m.start())
+                return ParseError(f"arrays and objects nest deeper than {MAX_NESTING} levels",
+                                  source=source, line=line, column=col)
+        elif c in "]}":
+            depth -= 1
+    return ParseError(f"arrays and objects nest deeper than {MAX_NESTING} levels",
+                      source=source)
 
 
 def _path_str(path) -> str:
@@ -237,7 +262,7 @@ class _Walker:
             return
         self.geometry(g, (*path, "geometry"), name, props)
 
-    def geometry(self, g, path, name, props):
+    def geometry(self, g, path, name, props, depth=0):
         if not isinstance(g, dict) or g.get("type") not in GEOJSON_GEOMETRIES:
             got = g.get("type") if isinstance(g, dict) else _kind(g)
             self.add_error(name, self.error(g if isinstance(g, dict) else None, path,
@@ -250,9 +275,13 @@ class _Walker:
                 self.add_error(name, self.error(g, path, "a GeometryCollection needs a "
                                                 "'geometries' list"), props)
                 return
+            if depth >= MAX_NESTING:
+                self.add_error(name, self.error(g, path, "GeometryCollections nest deeper "
+                                                f"than {MAX_NESTING} levels"), props)
+                return
             for k, sub in enumerate(geoms):
                 self.geometry(sub, (*path, "geometries", k), f"{name} geometry {k}",
-                              {**props, "geometry": k})
+                              {**props, "geometry": k}, depth + 1)
             return
         if t not in ("Polygon", "MultiPolygon"):
             self.add_error(name, self.error(g, path, f"geometry type {t!r} is not a polygon "
@@ -326,7 +355,11 @@ def _walk(data: bytes, source: str, method: str, expected: str):
         return w.records, w.notes
     # Something is wrong: walk again on a tree that knows positions.
     w = _Walker(text, source)
-    getattr(w, method)(_positional_loads(text))
+    try:
+        tree = _positional_loads(text)
+    except RecursionError:  # the pure-Python scanner nests deeper per level
+        raise _too_deep(text, source) from None
+    getattr(w, method)(tree)
     return w.records, w.notes
 
 

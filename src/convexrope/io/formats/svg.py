@@ -23,6 +23,7 @@ from __future__ import annotations
 import math
 import re
 
+from ...config import MAX_NESTING
 from ...core.rings import point_in_ring
 from ...errors import require
 from ._base import (
@@ -34,7 +35,18 @@ from ._base import (
     fmt_num,
     holes_note,
 )
-from ._svgpath import _NUM, IDENTITY, Matrix, _apply, _Fault, _mul, parse_path, parse_transform
+from ._flatten import TooManyPoints
+from ._svgpath import (
+    _NUM,
+    IDENTITY,
+    Flattening,
+    Matrix,
+    _apply,
+    _Fault,
+    _mul,
+    parse_path,
+    parse_transform,
+)
 
 _SKIP = {"defs", "clipPath", "mask", "symbol", "pattern", "marker", "metadata", "title",
          "desc", "style", "script", "foreignObject", "linearGradient", "radialGradient",
@@ -94,6 +106,9 @@ def _parse_xml(text: str, source: str) -> _Node:
 
         def startElement(self, name, attrs):
             line, col = self.where()
+            if len(self.stack) >= MAX_NESTING:
+                raise ParseError(f"elements nest deeper than {MAX_NESTING} levels",
+                                 source=source, line=line, column=col)
             node = _Node(name.rsplit(":", 1)[-1], {k.rsplit(":", 1)[-1]: v
                                                    for k, v in attrs.items()}, line, col)
             if self.stack:
@@ -170,11 +185,11 @@ def _rect_path(x, y, w, h, rx, ry) -> str:
             f"V{y + ry} A{rx},{ry} 0 0 1 {x + rx},{y} Z")
 
 
-def _element_rings(node: _Node, m: Matrix, tol: float) -> list[list]:
+def _element_rings(node: _Node, m: Matrix, fl: Flattening) -> list[list]:
     tag = node.tag
     a = node.attrs
     if tag == "path":
-        return parse_path(a.get("d", ""), m, tol)
+        return parse_path(a.get("d", ""), m, fl)
     if tag in ("polygon", "polyline"):
         vals = [float(v) for v in _NUM.findall(a.get("points", ""))]
         rest = _NUM.sub("", a.get("points", "")).replace(",", "").strip()
@@ -199,11 +214,12 @@ def _element_rings(node: _Node, m: Matrix, tol: float) -> list[list]:
     if ry is None:
         ry = rx
     rx, ry = min(abs(rx), w / 2), min(abs(ry), h / 2)
-    return parse_path(_rect_path(x, y, w, h, rx, ry), m, tol)
+    return parse_path(_rect_path(x, y, w, h, rx, ry), m, fl)
 
 
 def parse_svg(text: str, source: str = "<input>", tolerance: float = 0.01):
     root = _parse_xml(text, source)
+    fl = Flattening(tolerance, len(text))
     records: list[PolygonRecord] = []
     notes: list[str] = []
     counts = {"elements": 0}
@@ -237,8 +253,8 @@ def parse_svg(text: str, source: str = "<input>", tolerance: float = 0.01):
         if node.tag in _SHAPES:
             counts["elements"] += 1
             try:
-                rings = _element_rings(node, m2, tolerance)
-            except _Fault as exc:
+                rings = _element_rings(node, m2, fl)
+            except (_Fault, TooManyPoints) as exc:
                 error(node, str(exc))
                 return
             rings = [drop_repeats(r) for r in rings]

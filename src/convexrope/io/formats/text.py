@@ -6,6 +6,7 @@ import csv
 import io as _io
 import re
 
+from ...config import MAX_CSV_FIELD
 from ._base import ParseError, PolygonRecord, as_vertices, decode_text, exact_float, fmt_num
 
 _SPLIT = re.compile(r"[^\s,;]+")
@@ -124,8 +125,13 @@ def _dialect(lines: list[str]) -> str:
 
 
 def _cells(line: str, delim: str) -> list[tuple[str, int]]:
-    """Fields of one CSV line with their 1-based start columns."""
-    cells = next(csv.reader([line], delimiter=delim, skipinitialspace=True), [])
+    """Fields of one CSV line with their 1-based start columns.  A field
+    longer than :data:`~convexrope.config.MAX_CSV_FIELD` characters raises
+    ``ValueError``."""
+    try:
+        cells = next(csv.reader([line], delimiter=delim, skipinitialspace=True), [])
+    except csv.Error as exc:
+        raise ValueError(f"a field longer than {MAX_CSV_FIELD:,} characters ({exc})") from None
     out = []
     pos = 0
     for c in cells:
@@ -159,7 +165,10 @@ def parse_csv(text: str, source: str = "<input>"):
     for lineno, raw in enumerate(lines, start=1):
         if not raw.strip() or raw.lstrip().startswith("#"):
             continue
-        cells = _cells(raw, delim)
+        try:
+            cells = _cells(raw, delim)
+        except ValueError as exc:
+            raise ParseError(str(exc), source=source, line=lineno) from None
         if header is None and any(not _is_number(c) for c, _ in cells[:2] or [("", 1)]):
             if groups:
                 bad = next(c for c in cells[:2] if not _is_number(c[0]))
@@ -243,6 +252,9 @@ def looks_like_csv(text: str) -> bool:
     if not lines:
         return False
     delim = _dialect(lines)
-    head = [c for c, _ in _cells(lines[0], delim)]
+    try:
+        head = [c for c, _ in _cells(lines[0], delim)]
+    except ValueError:
+        return False
     names = {c.lower() for c in head}
     return bool(names & set(_X_NAMES)) and bool(names & set(_Y_NAMES))

@@ -12,6 +12,7 @@ from __future__ import annotations
 import re
 import struct
 
+from ...config import MAX_NESTING
 from ._base import ParseError, PolygonRecord, as_vertices, decode_text, holes_note
 
 _NAMES = {1: "Point", 2: "LineString", 3: "Polygon", 4: "MultiPoint", 5: "MultiLineString",
@@ -73,7 +74,7 @@ class _Reader:
     def ring(self, e, dims):
         return self.points(e, dims, self.count(e, "points"))
 
-    def body(self, e, base, dims):
+    def body(self, e, base, dims, depth=0):
         """The geometry after its header as nested lists (polygons: rings)."""
         if base == 1:
             return self.points(e, dims, 1)
@@ -81,12 +82,14 @@ class _Reader:
             return self.ring(e, dims)
         if base == 3:
             return [self.ring(e, dims) for _ in range(self.count(e, "rings"))]
-        return [self.geometry() for _ in range(self.count(e, "geometries"))]
+        if depth >= MAX_NESTING:
+            raise _Bad(self.i, f"geometry collections nest deeper than {MAX_NESTING} levels")
+        return [self.geometry(depth + 1) for _ in range(self.count(e, "geometries"))]
 
-    def geometry(self):
+    def geometry(self, depth=0):
         start = self.i
         e, base, dims = self.header()
-        return start, base, self.body(e, base, dims)
+        return start, base, self.body(e, base, dims, depth)
 
 
 class _Out:
@@ -186,8 +189,15 @@ def read_wkb_bytes(data: bytes, source: str, **_):
     # Raw WKB starts with its byte-order marker 0x00 or 0x01; anything else
     # is taken as hex text (whose faults are then named by line and column).
     if data and data[0] not in (0, 1):
+        if data[0] not in _HEX_BYTES:  # neither binary nor hex WKB from its first byte
+            raise ParseError(
+                f"expected WKB: a byte-order marker 0x00 or 0x01 (binary WKB) or hex "
+                f"digits (hex WKB), got byte 0x{data[0]:02x}", source=source, offset=0)
         return parse_hex_wkb(decode_text(data, source, "hex WKB"), source)
     return parse_wkb(data, source)
+
+
+_HEX_BYTES = frozenset(b"0123456789abcdefABCDEF \t\r\n")
 
 
 def _polygon(vertices) -> bytes:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import re
 
+from ...config import MAX_NESTING
 from ._base import (
     ParseError,
     PolygonRecord,
@@ -101,7 +102,7 @@ class _Parser:
             return 3
         return None
 
-    def geometry(self, name, props):
+    def geometry(self, name, props, depth=0):
         lx = self.lx
         kind, text, pos = lx.next()
         if kind == "word" and text.upper() == "SRID":
@@ -138,10 +139,12 @@ class _Parser:
                 if not self._comma_or_close():
                     break
         elif t == "GEOMETRYCOLLECTION":
+            if depth >= MAX_NESTING:
+                raise lx.fail(pos, f"GEOMETRYCOLLECTIONs nest deeper than {MAX_NESTING} levels")
             lx.expect("(", "'(' or EMPTY")
             k = 0
             while True:
-                self.geometry(f"{name} member {k}", {**props, "member": k})
+                self.geometry(f"{name} member {k}", {**props, "member": k}, depth + 1)
                 k += 1
                 if not self._comma_or_close():
                     break
