@@ -29,6 +29,7 @@ from convexrope.grasp import _order as KO
 from convexrope.grasp import planner as GM  # noqa: E402
 from convexrope.grasp._bundles import envelope_work  # noqa: E402
 from convexrope.grasp._context import _context  # noqa: E402
+from convexrope.io import documents
 
 FIX = polygons.FIXTURES
 
@@ -491,7 +492,7 @@ def test_surfaces_object():
     r = convexrope.ropes(FIG1)
     s = convexrope.surfaces(r)
     assert isinstance(s, Surfaces) and isinstance(convexrope.surfaces(r), Surfaces)
-    d = s.to_dicts()
+    d = documents.surface_records(s)
     json.dumps(d, allow_nan=False)
     assert len(d) == len(s)
     virt = [x for x in d if x["surface"] == "virtual"]
@@ -542,8 +543,9 @@ def test_gripper_validation(kw, msg):
 def test_gripper_defaults_and_dict():
     g = Gripper()
     assert (g.min_opening, g.max_opening, g.finger_length, g.mu) == (0.0, math.inf, math.inf, 0.5)
-    assert g.to_dict() == {"min_opening": 0.0, "max_opening": "inf", "finger_length": "inf",
-                           "mu": 0.5}
+    assert documents.gripper_record(g) == {"min_opening": 0.0, "max_opening": "inf",
+                                           "finger_length": "inf", "mu": 0.5}
+    assert documents.gripper_from_record(documents.gripper_record(g)) == g
     assert Gripper(min_opening=1, max_opening=2).max_opening == 2.0
     with pytest.raises(AttributeError):
         g.mu = 1.0
@@ -589,9 +591,9 @@ def test_sequence_top_and_iterator():
         {key_of(g) for g in G if g.kind == "squeeze"}
 
 
-def test_to_dicts_and_to_array():
+def test_grasp_records_and_to_array():
     G = grasps(T_PART, Gripper(max_opening=5))
-    dicts = G.to_dicts()
+    dicts = documents.grasp_records(G)
     text = json.dumps(dicts, allow_nan=False)
     assert "NaN" not in text
     keys = {"kind", "contacts", "approach", "closing", "width", "center", "pose", "depth",

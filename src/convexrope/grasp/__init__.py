@@ -232,7 +232,8 @@ squeeze [(1, 2), (0, 3)] (0.0, 1.0) 4.0
 >>> g = G[0]
 >>> g.pose, g.depth, g.pose_depth, g.overlap, g.force_closure, round(g.score, 4)
 ((4.0, 1.0, 0.0, 2.0), (0.0, inf), 4.0, 4.0, True, 0.9583)
->>> G.to_dicts()[0]["depth"], G.to_dicts()[0]["contacts"][1]["sense"]
+>>> from convexrope.io.documents import grasp_record  # JSON is made at the boundary
+>>> grasp_record(G[0])["depth"], grasp_record(G[0])["contacts"][1]["sense"]
 ([0.0, 'inf'], 'cw')
 
 A jaw opening of at most 3 keeps the narrow pair only:

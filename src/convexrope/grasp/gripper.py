@@ -90,20 +90,3 @@ class Gripper:
         object.__setattr__(self, "max_opening", hi)
         object.__setattr__(self, "finger_length", fl)
         object.__setattr__(self, "mu", mu)
-
-    def to_dict(self) -> dict:
-        """JSON-ready dict (``"inf"`` for infinite lengths)."""
-        return {k: _json_float(getattr(self, k)) for k in
-                ("min_opening", "max_opening", "finger_length", "mu")}
-
-
-def _json_float(v: float):
-    """A float for the ``to_dict`` methods: ``"inf"`` / ``"-inf"`` for
-    infinities (goes with them; :mod:`convexrope.io.documents` encodes the
-    documents)."""
-    v = float(v)
-    if math.isinf(v):
-        return "inf" if v > 0 else "-inf"
-    if v != v:  # pragma: no cover - never produced
-        raise ValueError("NaN in a grasp record")
-    return v

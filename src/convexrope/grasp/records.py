@@ -13,7 +13,7 @@ import numpy as np
 
 from . import codes as K
 from ._context import _Context
-from .gripper import Gripper, _json_float
+from .gripper import Gripper
 from .surfaces import Surfaces
 
 __all__ = ["Contact", "Grasp", "Grasps"]
@@ -47,15 +47,6 @@ class Contact:
     sense: str
     surface: str
     region: tuple
-
-    def to_dict(self) -> dict:
-        return {
-            "vertices": list(self.vertices),
-            "points": [list(p) for p in self.points],
-            "sense": self.sense,
-            "surface": self.surface,
-            "region": [list(p) for p in self.region],
-        }
 
 
 @dataclass(frozen=True)
@@ -131,26 +122,6 @@ class Grasp:
         return ((x + dt * ux - h * cx, y + dt * uy - h * cy),
                 (x + dt * ux + h * cx, y + dt * uy + h * cy))
 
-    def to_dict(self) -> dict:
-        """JSON-ready dict: plain Python types, ``"inf"`` for infinities."""
-        return {
-            "kind": self.kind,
-            "contacts": [c.to_dict() for c in self.contacts],
-            "approach": list(self.approach),
-            "closing": list(self.closing),
-            "width": self.width,
-            "center": list(self.center),
-            "pose": list(self.pose),
-            "depth": [_json_float(self.depth[0]), _json_float(self.depth[1])],
-            "pose_depth": self.pose_depth,
-            "overlap": self.overlap,
-            "force_closure": self.force_closure,
-            "centroid_offset": self.centroid_offset,
-            "width_margin": _json_float(self.width_margin),
-            "misalignment": self.misalignment,
-            "score": self.score,
-        }
-
 
 _ARRAY_DTYPE = np.dtype([
     ("kind", "<U9"),
@@ -215,10 +186,6 @@ class Grasps(Sequence):
     def __repr__(self) -> str:
         return (f"Grasps({len(self)} of {self.total} grasps, polygon of {self._ctx.n} vertices, "
                 f"{self.gripper!r})")
-
-    def to_dicts(self) -> list[dict]:
-        """One JSON-ready dict per grasp (see :meth:`Grasp.to_dict`)."""
-        return [g.to_dict() for g in self]
 
     def to_array(self) -> np.ndarray:
         """A numpy structured array, one row per grasp (contacts summarised

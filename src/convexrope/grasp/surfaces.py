@@ -9,7 +9,6 @@ import numpy as np
 from ..core.result import Ropes
 from ._context import _Context, _context
 from .codes import CCW, END_OPEN, SENSES
-from .gripper import _json_float
 
 __all__ = ["Surfaces", "surfaces"]
 
@@ -98,28 +97,6 @@ class Surfaces:
         if not -len(self) <= k < len(self):
             raise IndexError(f"surface {k} out of range ({len(self)} surfaces)")
         return self._ctx.chain(k % len(self))
-
-    def to_dicts(self) -> list[dict]:
-        """One JSON-ready dict per surface (``"inf"`` for infinities)."""
-        P = self.ropes.vertices
-        out = []
-        for k in range(len(self)):
-            vs = self.vertices(k)
-            out.append({
-                "sense": str(self.sense[k]),
-                "surface": str(self.surface[k]),
-                "head": int(self.head[k]),
-                "source": int(self.source[k]),
-                "vertices": list(vs),
-                "points": [[float(P[v, 0]), float(P[v, 1])] for v in vs],
-                "approach": [float(self.approach[k, 0]), float(self.approach[k, 1])],
-                "normal": [float(self.normal[k, 0]), float(self.normal[k, 1])],
-                "length": float(self.length[k]),
-                "clearance": _json_float(self.clearance[k]),
-                "depth": [_json_float(self.depth[k, 0]), _json_float(self.depth[k, 1])],
-                "open_end": bool(self.open_end[k]),
-            })
-        return out
 
 
 def surfaces(ropes: Ropes) -> Surfaces:
