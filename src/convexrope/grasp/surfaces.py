@@ -16,7 +16,7 @@ __all__ = ["Surfaces", "surfaces"]
 class Surfaces:
     """The reachable grasping surfaces of a polygon (Sec. III): one record
     per maximal collinear run a single straight finger can touch, with its
-    sense.  Build with :func:`surfaces` or :attr:`Ropes.surfaces`.
+    sense.  Build with :func:`surfaces`.
 
     Arrays have one row per surface, in a fixed order (ccw sense first, then
     by head vertex).
