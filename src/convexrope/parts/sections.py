@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..core.rings import point_in_ring
 from ..errors import SectionWarning, require
 from ._mesh_loading import load_mesh, mesh_scale
 from .frames import PlaneFrame, _canonical_ring, _signed_area, clean_ring
@@ -53,17 +54,6 @@ class SectionPolygon:
     @property
     def net_area(self) -> float:
         return self.area - sum(abs(_signed_area(h)) for h in self.holes)
-
-
-def _inside(pt: np.ndarray, ring: np.ndarray) -> bool:
-    """Even-odd point-in-polygon test."""
-    x, y = float(pt[0]), float(pt[1])
-    a = ring
-    b = np.roll(ring, -1, axis=0)
-    cond = (a[:, 1] > y) != (b[:, 1] > y)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        xi = a[:, 0] + (y - a[:, 1]) * (b[:, 0] - a[:, 0]) / (b[:, 1] - a[:, 1])
-    return bool(np.count_nonzero(cond & (x < xi)) % 2)
 
 
 def _warn(msgs: list, text: str) -> None:
@@ -240,7 +230,8 @@ def cut(mesh, frame: PlaneFrame, *, tolerance: float | None = None, messages=Non
     depth = []
     parent = []
     for i, (_, ring) in enumerate(loops):
-        inside = [j for j, (_, other) in enumerate(loops) if j != i and _inside(ring[0], other)]
+        inside = [j for j, (_, other) in enumerate(loops)
+                  if j != i and point_in_ring(ring[0], other)]
         depth.append(len(inside))
         parent.append(min(inside, key=lambda j: abs(_signed_area(loops[j][1])))
                       if inside else -1)
