@@ -74,12 +74,15 @@ class State:
         No progress, notes or warnings on standard error.
     failed : bool
         An error was reported and the command goes on: exit code 1 at the end.
+    compile_noted : bool
+        The first-compile notice was considered (:func:`compile_notice`).
     """
 
     def __init__(self, debug: bool = False, quiet: bool = False):
         self.debug = debug
         self.quiet = quiet
         self.failed = False
+        self.compile_noted = False
 
 
 def state(ctx: click.Context | None = None) -> State:
@@ -176,6 +179,10 @@ def load(file, inp) -> cio.ReadResult:
         The input options (:mod:`convexrope.cli._options`).
     """
     s = _scale_value(inp.scale)
+    if file is None and inp.example is None:
+        piped = _piped_stdin()
+        if piped is not None:  # `cat part.xy | convexrope ropes` reads the pipe
+            return _read_piped(piped, inp, s)
     if file is None:
         name = inp.example or "bracket"
         v = BUILTIN[name] * [s, -s if inp.flip_y else s]
@@ -189,6 +196,50 @@ def load(file, inp) -> cio.ReadResult:
     for note in res.notes:
         say(f"note: {note}")
     return res
+
+
+def _piped_stdin() -> bytes | None:
+    """Standard input's bytes when it is a pipe or a file (not a terminal)
+    and holds something; ``None`` otherwise (then the built-in example is
+    analysed, as before)."""
+    stream = sys.stdin
+    if stream is None or (hasattr(stream, "isatty") and stream.isatty()):
+        return None
+    try:
+        data = stream.buffer.read() if hasattr(stream, "buffer") else stream.read()
+    except (OSError, ValueError):
+        return None
+    if isinstance(data, str):
+        data = data.encode("utf-8")
+    return data if data.strip() else None
+
+
+def _read_piped(data: bytes, inp, s: float) -> cio.ReadResult:
+    say("note: reading standard input (no FILE given; use --example for a built-in part)")
+    res = cio.parse(data, inp.fmt, name="<stdin>", scale=s, tolerance=inp.tolerance,
+                    flip_y=inp.flip_y)
+    for note in res.notes:
+        say(f"note: {note}")
+    return res
+
+
+def compile_notice() -> None:
+    """One line on standard error before the first analysis of an
+    installation, while numba compiles the kernels (tens of seconds, once:
+    later runs load them from the cache).  Nothing when they are cached."""
+    st = state()
+    if st.quiet or st.compile_noted:
+        return
+    st.compile_noted = True
+    try:
+        from ..core.rope_pass import rope_pass
+
+        index = rope_pass._cache._cache_file._index_path  # numba's cache index
+    except AttributeError:  # a numba without this layout, or NUMBA_DISABLE_JIT
+        return
+    if not os.path.exists(index):
+        say("note: compiling the numba kernels for their first use (once per installation "
+            "and numba cache; about 15-30 s)")
 
 
 def progress(items, label: str, total_vertices: int):
@@ -213,6 +264,7 @@ def analyse(res: cio.ReadResult, fn, label: str = "analysing") -> list:
     """
     out = []
     total = sum(len(r.vertices) for r in res)
+    compile_notice()
     for rec in progress(list(res), label, total):
         if rec.error is not None:
             error(str(rec.error))

@@ -130,23 +130,31 @@ class Table:
         lines += [fmt(r) for r in self.rows]
         return "\n".join(lines)
 
-    def rich(self, console=None) -> None:
-        """Print the table with rich (on ``console``, default: a new one)."""
+    def rich(self, console=None) -> bool:
+        """Print the table with rich (on ``console``, default: a new one),
+        if it fits the console's width whole; otherwise print nothing and
+        return ``False`` (rich would truncate cells: ``-11...`` for -111.8)."""
         from rich.console import Console
+        from rich.measure import Measurement
         from rich.table import Table as RTable
 
+        console = console or Console()
         t = RTable(title=self.title, title_justify="left", header_style="bold")
         for k, c in enumerate(self.columns):
-            t.add_column(c, justify="right" if self.align[k] == "r" else "left")
+            t.add_column(c, justify="right" if self.align[k] == "r" else "left",
+                         no_wrap=True, overflow="fold")
         for r in self.rows:
             t.add_row(*r)
-        (console or Console()).print(t)
+        need = Measurement.get(console, console.options.update_width(1 << 20), t).maximum
+        if need > console.width:
+            return False
+        console.print(t)
+        return True
 
     def echo(self) -> None:
-        """Print the table: with rich on a colour terminal, else as text."""
-        if _use_rich():
-            self.rich()
-        else:
+        """Print the table: with rich on a colour terminal wide enough for
+        it, else as aligned text (never a truncated number)."""
+        if not (_use_rich() and self.rich()):
             click.echo(self.text())
 
 

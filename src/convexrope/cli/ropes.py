@@ -128,7 +128,7 @@ def ropes_cmd(file, inp, as_json, as_csv, indent, vertices) -> None:
             for j in vertices:
                 if r is not None:
                     common.check_vertex(j, r.n, rec.name)
-        titled = len(results) > 1 or file is not None
+        titled = len(results) > 1 or res.format != "builtin"
 
         def text(rec, r):
             if titled:

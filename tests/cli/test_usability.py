@@ -1,0 +1,62 @@
+"""Regressions (hardening 8): piped standard input without '-', tables that
+never truncate numbers, and a line on stderr while the kernels first compile."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+
+import pytest
+from paths import EXAMPLES, ROOT
+
+from convexrope.cli._output import Table
+
+
+def _run(args, stdin=None, env=None, timeout=300):
+    return subprocess.run([sys.executable, "-m", "convexrope", *args], input=stdin,
+                          capture_output=True, cwd=ROOT, timeout=timeout,
+                          env={**os.environ, **(env or {})})
+
+
+def test_piped_stdin_is_read_without_dash():
+    data = (EXAMPLES / "yoke.xy").read_bytes()
+    piped = _run(["ropes", "--json"], stdin=data)
+    named = _run(["ropes", "-", "--json"], stdin=data)
+    assert piped.returncode == 0, piped.stderr
+    assert piped.stdout == named.stdout
+    assert b"reading standard input" in piped.stderr
+    assert _run(["ropes"], stdin=data).stdout == _run(["ropes", "-"], stdin=data).stdout
+
+
+def test_empty_stdin_still_means_the_builtin_example():
+    empty = _run(["ropes"], stdin=b"")
+    example = _run(["ropes", "--example", "bracket"])
+    assert empty.returncode == 0 and empty.stdout == example.stdout
+
+
+def test_rich_table_never_truncates_numbers():
+    rich = pytest.importorskip("rich.console")
+    t = Table(["vertex", "x", "y", "ccw source", "cw source", "arc start", "arc width",
+               "clearance ccw", "clearance cw"])
+    t.add(0, "-111.8", "12345.678", 3, 4, "-179.99", "359.98", "123456.7", "inf")
+    narrow = rich.Console(width=60, force_terminal=True, record=True)
+    assert t.rich(narrow) is False and narrow.export_text() == ""  # falls back to text
+    wide = rich.Console(width=200, force_terminal=True, record=True)
+    assert t.rich(wide) is True
+    out = wide.export_text()
+    assert "-111.8" in out and "12345.678" in out and "…" not in out
+    assert "-111.8" in t.text()
+
+
+def test_first_compile_says_so_once(tmp_path):
+    env = {"NUMBA_CACHE_DIR": str(tmp_path / "numba")}
+    cold = _run(["ropes", "--example", "spiral"], env=env)
+    assert cold.returncode == 0, cold.stderr
+    assert b"compiling the numba kernels" in cold.stderr
+    warm = _run(["ropes", "--example", "spiral"], env=env)
+    assert warm.returncode == 0 and b"compiling" not in warm.stderr
+    assert warm.stdout == cold.stdout
+    quiet = _run(["-q", "ropes", "--example", "spiral"], env={"NUMBA_CACHE_DIR": str(
+        tmp_path / "other")})
+    assert b"compiling" not in quiet.stderr
