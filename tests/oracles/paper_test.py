@@ -54,19 +54,32 @@ def main(argv=None) -> int:
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
-    if args.jobs > 1:
-        from concurrent.futures import ProcessPoolExecutor
+    # blocks of at most 250 polygons, so that progress shows every few seconds
+    chunk = max(1, min(250, args.count // (max(args.jobs, 1) * 8) or 1))
+    ranges = [(a, min(a + chunk, args.count)) for a in range(0, args.count, chunk)]
+    failures: list[str] = []
+    done = 0
 
-        chunk = max(1, args.count // (args.jobs * 8))
-        ranges = [(a, min(a + chunk, args.count)) for a in range(0, args.count, chunk)]
-        failures = []
+    def report(n_done: int) -> None:
+        el = time.perf_counter() - t0
+        eta = el / n_done * (args.count - n_done) if n_done else float("nan")
+        print(f"  {n_done:,}/{args.count:,} polygons, {len(failures)} disagreements, "
+              f"{el:.0f} s elapsed, about {eta:.0f} s to go", file=sys.stderr, flush=True)
+
+    if args.jobs > 1:
+        from concurrent.futures import ProcessPoolExecutor, as_completed
+
         with ProcessPoolExecutor(args.jobs) as ex:
-            starts = [a for a, _ in ranges]
-            stops = [b for _, b in ranges]
-            for f in ex.map(run_range, starts, stops, [args.seed] * len(ranges)):
-                failures.extend(f)
+            futs = {ex.submit(run_range, a, b, args.seed): b - a for a, b in ranges}
+            for fut in as_completed(futs):
+                failures.extend(fut.result())
+                done += futs[fut]
+                report(done)
     else:
-        failures = run_range(0, args.count, args.seed)
+        for a, b in ranges:
+            failures.extend(run_range(a, b, args.seed))
+            done += b - a
+            report(done)
     dt = time.perf_counter() - t0
     for f in failures[:20]:
         print(f)
