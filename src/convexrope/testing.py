@@ -134,7 +134,9 @@ def check_ropes(r: Ropes, *, full: bool = False) -> None:
             w = hpt - V[j]
             if abs(d[0] * w[1] - d[1] * w[0]) > 1e-9 * scale * (np.hypot(*d) + np.hypot(*w)):
                 fail(f"vertex {j}: shadow point is off the ray")
-            if d @ w <= 0:
+            # the point is a reported float: "beyond" is judged within the same
+            # rounding allowance as "on the ray" (the kernel decided it exactly)
+            if d @ w <= -1e-9 * scale * np.hypot(*d) or not np.any(w):
                 fail(f"vertex {j}: shadow point is not beyond the contact")
             e = sh.edge[j]
             a, b = V[e], V[(e + 1) % n]

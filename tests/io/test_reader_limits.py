@@ -164,3 +164,33 @@ def test_ezdxf_log_lines_become_notes(tmp_path, capsys):
     out = CliRunner().invoke(main, ["ropes", str(path)])
     assert out.exit_code == 0
     assert all(ln.startswith("note: ") for ln in out.stderr.splitlines() if "recovered" in ln)
+
+
+# -- found by tests/io/test_fuzz.py ----------------------------------------------
+def test_svg_unknown_xml_encoding():
+    data = b'<?xml version="1.0" encoding="TF-8"?>' + SVG.format(
+        '<polygon points="0,0 4,0 4,4"/>').encode()
+    with pytest.raises(io.ParseError, match="unknown encoding"):
+        _parse(data, "svg", "enc.svg")
+
+
+def test_dxf_with_a_damaged_layout(tmp_path):
+    from paths import DATA
+
+    text = (DATA / "parts.dxf").read_text()
+    bad = text.replace(" 76\n1\n330\n1B", " 76\n1 76\n1 76\n1\n330\n1B", 1)
+    assert bad != text
+    with pytest.raises(io.ParseError, match="invalid DXF"):
+        _parse(bad.encode(), "dxf", "layout.dxf")
+
+
+def test_far_vertex_keeps_the_certificate():
+    """A vertex 1e17 times farther out than the others: the reported shadow
+    points round, the decisions do not, and the certificate accepts them."""
+    import convexrope
+    from convexrope.examples import HOOK
+    from convexrope.testing import check_ropes
+
+    P = HOOK.copy()
+    P[12, 0] = 5555555555555555559.0
+    check_ropes(convexrope.ropes(P))

@@ -75,22 +75,35 @@ def _read_dxf(data: bytes, source: str, tolerance: float, notes: list):
         raise ParseError(f"invalid DXF: {exc} (expected a DXF drawing with closed "
                          "LWPOLYLINE or POLYLINE entities)", source=source,
                          line=int(m.group(1)) if m else None) from None
-    except (UnicodeDecodeError, ValueError, IndexError) as exc:
-        raise ParseError(f"invalid DXF: {exc} (expected a DXF drawing)", source=source) \
-            from None
+    except Exception as exc:  # noqa: BLE001 - ezdxf raises many kinds on damaged files
+        raise ParseError(f"invalid DXF: {exc or type(exc).__name__} (expected a DXF drawing)",
+                         source=source) from None
     records: list[PolygonRecord] = []
     fl = Flattening(tolerance, len(data))
-    msp = doc.modelspace()
-    for e in msp.query("LWPOLYLINE POLYLINE"):
-        kind = e.dxftype()
-        handle = e.dxf.handle
-        layer = e.dxf.get("layer", "0")
+    try:
+        entities = list(doc.modelspace().query("LWPOLYLINE POLYLINE"))
+    except Exception as exc:  # noqa: BLE001 - a damaged drawing ezdxf could not recover
+        raise ParseError(f"invalid DXF: its model space cannot be read ({type(exc).__name__}: "
+                         f"{exc})", source=source) from None
+    for k, e in enumerate(entities):
+        try:
+            kind = e.dxftype()
+            handle = e.dxf.handle
+            layer = e.dxf.get("layer", "0")
+            flat = kind == "LWPOLYLINE" or e.is_2d_polyline
+            closed = flat and (e.closed if kind == "LWPOLYLINE" else e.is_closed)
+        except Exception as exc:  # noqa: BLE001 - a damaged entity ezdxf kept
+            records.append(PolygonRecord(
+                as_vertices([]), name=f"{source}: polyline {k}", source=source,
+                index=len(records), properties={"entity": "polyline", "index": k},
+                error=ParseError(f"polyline {k}: cannot read it ({type(exc).__name__}: {exc})",
+                                 source=source)))
+            continue
         name = f"{source}: {kind} #{handle} (layer {layer!r})"
         props = {"entity": kind, "handle": handle, "layer": layer}
-        if kind == "POLYLINE" and not e.is_2d_polyline:
+        if not flat:
             notes.append(f"{name}: a 3D polyline, mesh or polyface is not a polygon; skipped")
             continue
-        closed = e.closed if kind == "LWPOLYLINE" else e.is_closed
         if not closed:
             notes.append(f"{name}: open polyline (not closed); skipped")
             continue

@@ -145,6 +145,9 @@ def _parse_xml(text: str, source: str) -> _Node:
         raise ParseError(f"invalid XML: {exc.getMessage()} (expected an SVG document)",
                          source=source, line=exc.getLineNumber(),
                          column=exc.getColumnNumber() + 1) from None
+    except LookupError as exc:  # the XML declaration names an unknown encoding
+        raise ParseError(f"invalid XML: {exc} (expected an SVG document in UTF-8)",
+                         source=source, line=1) from None
     except defusedxml.EntitiesForbidden as exc:
         line, col = h.where()
         if getattr(exc, "sysid", None):
