@@ -38,9 +38,11 @@ def _polygon_data(r: Ropes) -> PolygonData:
     PY = np.ascontiguousarray(P[:, 1])
     amax = float(np.abs(P).max())
     _, e = math.frexp(amax)
-    scale_pow2 = math.ldexp(1.0, -e)
-    X = PX * scale_pow2
-    Y = PY * scale_pow2
+    # two exact power-of-two steps, as the engine does (core.validate), so
+    # that subnormal input scales up without overflowing the factor
+    s1, s2 = math.ldexp(1.0, -e // 2), math.ldexp(1.0, -e - (-e // 2))
+    X = PX * s1 * s2
+    Y = PY * s1 * s2
     ar = np.arange(n, dtype=np.int64)
     if r.input_ccw:
         nxt, prv = (ar + 1) % n, (ar - 1) % n
@@ -52,14 +54,17 @@ def _polygon_data(r: Ropes) -> PolygonData:
     order = np.empty(n, np.int64)
     order[pos] = ar
     closed = np.concatenate([order, order[:1]])
-    # part centroid and radius (floats)
-    x0, y0 = PX[0], PY[0]
-    xs, ys = PX - x0, PY - y0
+    # part centroid and radius (floats), computed on the scaled coordinates
+    # (no product overflows or underflows at any input scale) and scaled
+    # back exactly
+    x0, y0 = X[0], Y[0]
+    xs, ys = X - x0, Y - y0
     xn, yn = np.roll(xs, -1), np.roll(ys, -1)
     cr = xs * yn - xn * ys
     area2 = cr.sum()
-    cgx = float(((xs + xn) * cr).sum() / (3.0 * area2) + x0)
-    cgy = float(((ys + yn) * cr).sum() / (3.0 * area2) + y0)
+    inv1, inv2 = 1.0 / s1, 1.0 / s2
+    cgx = float(((xs + xn) * cr).sum() / (3.0 * area2) + x0) * inv1 * inv2
+    cgy = float(((ys + yn) * cr).sum() / (3.0 * area2) + y0) * inv1 * inv2
     data = PolygonData(
         X=X, Y=Y, PX=PX, PY=PY,
         nxt=np.ascontiguousarray(nxt), prv=np.ascontiguousarray(prv),
@@ -70,7 +75,7 @@ def _polygon_data(r: Ropes) -> PolygonData:
         CX=np.ascontiguousarray(X[closed]), CY=np.ascontiguousarray(Y[closed]),
         hull=np.ascontiguousarray(r.hull, dtype=np.int64),
         cgx=cgx, cgy=cgy,
-        radius=float(np.hypot(PX - cgx, PY - cgy).max()),
+        radius=float(np.hypot(X - cgx * s1 * s2, Y - cgy * s1 * s2).max()) * inv1 * inv2,
         extent=amax,
     )
     return data
