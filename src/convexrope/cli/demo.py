@@ -41,6 +41,7 @@ def demo_cmd(part_names, output, no_figure, top, as_json, indent, dpi) -> None:
     """
     names = list(part_names) or list(DEMO_PARTS)
     with common.guard():
+        common.compile_notice()
         gripper = Gripper()
         rs = {n: ropes(common.BUILTIN[n]) for n in names}
         gs = {n: grasps(rs[n], gripper, top=top) for n in names}
