@@ -182,6 +182,7 @@ def mesh_cmd(part, origin, normal, heights, auto, tolerance, grip, npz_path, as_
         image_format(plot_path, "--plot")
     out = JsonOut("mesh", as_json, indent, source=part)
     with common.guard(out, usage=common.PART_USAGE_ERRORS, invalid=common.PART_INPUT_ERRORS):
+        common.compile_notice()
         require("trimesh", "mesh", "convexrope mesh")
         from ..parts import mesh as slicing
 
@@ -302,6 +303,7 @@ def image_cmd(part, threshold, object_side, tolerance, scale, unit, min_area, ma
         image_format(plot_path, "--plot")
     out = JsonOut("image", as_json, indent, source=part)
     with common.guard(out, usage=common.PART_USAGE_ERRORS, invalid=common.PART_INPUT_ERRORS):
+        common.compile_notice()
         require("skimage", "image", "convexrope image", "scikit-image")
         from ..parts import image as images
 
