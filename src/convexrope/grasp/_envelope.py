@@ -269,23 +269,60 @@ def _pocket_query(X, Y, v, ref, dq, dh, gv, seg, G, init):
     return seg[a - 1]
 
 
-@jit
-def _scan_pocket(P, v, dq, dh, first, last):
+@jit(inline="always")
+def _scan_pocket(X, Y, CX, CY, pos, order, nxt, v, dq, dh, first, last):
     """First hit of the ray from v (direction p_dh - p_dq) with the chain
     first -> nxt[first] -> ... -> last (a CCW walk, first != last): the core
-    ray engine on the CCW-ordered coordinates.  Returns (kind, a, b): kind
-    ``END_ESCAPES`` none, ``END_VERTEX`` vertex a, ``END_EDGE`` a proper
-    crossing of edge (a, b)."""
-    X = P.X
-    Y = P.Y
-    k, t, _ = scan_ray(P.CX, P.CY, X[v], Y[v], X[dq], Y[dq], X[dh], Y[dh],
-                       P.pos[first], P.pos[last])
+    ray engine on the CCW-ordered coordinates ``CX, CY`` (positions ``pos``,
+    their inverse ``order``).  Returns (kind, a, b): kind ``END_ESCAPES``
+    none, ``END_VERTEX`` vertex a, ``END_EDGE`` a proper crossing of edge
+    (a, b)."""
+    k, t, _ = scan_ray(CX, CY, X[v], Y[v], X[dq], Y[dq], X[dh], Y[dh], pos[first], pos[last])
     if k == END_VERTEX:
-        return END_VERTEX, P.order[t], -1
+        return END_VERTEX, order[t], -1
     if k == END_EDGE:
-        a = P.order[t]
-        return END_EDGE, a, P.nxt[a]
+        a = order[t]
+        return END_EDGE, a, nxt[a]
     return END_ESCAPES, -1, -1
+
+
+@jit(inline="always")
+def vertex_end_arrays(X, Y, CX, CY, pos, order, nxt, prv, src_c, src_w, v, dq, dh,
+                      gv0, seg0, G0, init0, gv1, seg1, G1, init1):
+    """:func:`vertex_end` on the fields of the bundles, for the per-candidate
+    loop of :func:`convexrope.grasp._evaluate.evaluate`: the polygon's
+    arrays (fields of :class:`~convexrope.grasp._bundles.PolygonData`) and
+    each pocket's envelope (``dirs``, ``seg`` of
+    :class:`~convexrope.grasp._bundles.EnvelopeWork`, its count and initial
+    edge).  Inlined, like :func:`_scan_pocket`: a call that passes many
+    arrays costs a reference count taken and dropped on each, once per
+    candidate; reading a bundle's field inside the loop costs the same, so
+    the hot path reads the fields once and passes the arrays themselves."""
+    a = prv[v]
+    b = nxt[v]
+    s = src_c[v]
+    s2 = src_w[v]
+    vx = X[v]
+    vy = Y[v]
+    c0 = rel_cmp(vx, vy, X[a], Y[a], X[dq], Y[dq], X[dh], Y[dh], vx, vy, X[s], Y[s])
+    if c0 < 0:
+        if G0 >= 0:
+            e = _pocket_query(X, Y, v, a, dq, dh, gv0, seg0, G0, init0)
+            if e >= 0:
+                return END_EDGE, e, nxt[e]
+        return _scan_pocket(X, Y, CX, CY, pos, order, nxt, v, dq, dh, s, a)
+    if c0 == 0:
+        return END_VERTEX, s, -1
+    c1 = rel_cmp(vx, vy, X[a], Y[a], X[dq], Y[dq], X[dh], Y[dh], vx, vy, X[s2], Y[s2])
+    if c1 < 0:
+        return END_ESCAPES, -1, -1
+    if c1 == 0:
+        return END_VERTEX, s2, -1
+    if G1 >= 0:
+        e = _pocket_query(X, Y, v, a, dq, dh, gv1, seg1, G1, init1)
+        if e >= 0:
+            return END_EDGE, e, nxt[e]
+    return _scan_pocket(X, Y, CX, CY, pos, order, nxt, v, dq, dh, b, s2)
 
 
 @jit
@@ -301,34 +338,7 @@ def vertex_end(P, v, dq, dh, W, G0, init0, G1, init1):
     pocket's chain (the argument of :func:`convexrope.core.shooting.shoot`):
     looked up in the pocket's envelope in ``W`` when there is one (G0, G1 not
     ``NO_ENVELOPE``: the counts and initial edges :func:`vertex_envelopes`
-    returned), else scanned edge by edge."""
-    X = P.X
-    Y = P.Y
-    nxt = P.nxt
-    a = P.prv[v]
-    b = nxt[v]
-    s = P.src_c[v]
-    s2 = P.src_w[v]
-    vx = X[v]
-    vy = Y[v]
-    c0 = rel_cmp(vx, vy, X[a], Y[a], X[dq], Y[dq], X[dh], Y[dh], vx, vy, X[s], Y[s])
-    if c0 < 0:
-        if G0 >= 0:
-            e = _pocket_query(X, Y, v, a, dq, dh, W.dirs0, W.seg0, G0, init0)
-            if e >= 0:
-                return END_EDGE, e, nxt[e]
-        return _scan_pocket(P, v, dq, dh, s, a)
-    if c0 == 0:
-        return END_VERTEX, s, -1
-    c1 = rel_cmp(vx, vy, X[a], Y[a], X[dq], Y[dq], X[dh], Y[dh], vx, vy, X[s2], Y[s2])
-    if c1 < 0:
-        return END_ESCAPES, -1, -1
-    if c1 == 0:
-        return END_VERTEX, s2, -1
-    if G1 >= 0:
-        e = _pocket_query(X, Y, v, a, dq, dh, W.dirs1, W.seg1, G1, init1)
-        if e >= 0:
-            return END_EDGE, e, nxt[e]
-    return _scan_pocket(P, v, dq, dh, b, s2)
-
-
+    returned), else scanned edge by edge (:func:`vertex_end_arrays`)."""
+    return vertex_end_arrays(P.X, P.Y, P.CX, P.CY, P.pos, P.order, P.nxt, P.prv, P.src_c,
+                             P.src_w, v, dq, dh, W.dirs0, W.seg0, G0, init0, W.dirs1, W.seg1,
+                             G1, init1)

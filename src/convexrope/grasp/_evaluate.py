@@ -19,7 +19,7 @@ import numpy as np
 
 from ..config import jit
 from ..core.predicates import cross_xy, dot_xy
-from ._envelope import pocket_length, vertex_end, vertex_envelopes
+from ._envelope import pocket_length, vertex_end_arrays, vertex_envelopes
 from .codes import (
     CCW,
     END_AT_HEAD,
@@ -319,8 +319,15 @@ def evaluate(P, S, G, C, W, F, IN):
     prv = P.prv
     src_c = P.src_c
     src_w = P.src_w
+    pos = P.pos
+    order = P.order
+    CX = P.CX
+    CY = P.CY
     hull = P.hull
     scale = P.extent
+    cgx = P.cgx
+    cgy = P.cgy
+    radius = P.radius
     s_h = S.head
     s_q = S.source
     s_sense = S.sense
@@ -330,12 +337,20 @@ def evaluate(P, S, G, C, W, F, IN):
     s_ea = S.end_a
     s_eb = S.end_b
     s_cl = S.clearance
+    s_status = S.status
     cand_s = C.surface
     cand_o = C.other
     cand_v = C.vertex
     min_o = G.min_opening
     max_o = G.max_opening
     flen = G.finger_length
+    mu = G.mu
+    squeeze = G.squeeze
+    expansion = G.expansion
+    dirs0 = W.dirs0
+    seg0 = W.seg0
+    dirs1 = W.dirs1
+    seg1 = W.seg1
     N = cand_s.shape[0]
     m = s_h.shape[0]
     nv = X.shape[0]
@@ -391,7 +406,7 @@ def evaluate(P, S, G, C, W, F, IN):
             continue
         kind = SQUEEZE if o > 0 else EXPANSION
         IN[t, I_KIND] = kind
-        if (kind == SQUEEZE and not G.squeeze) or (kind == EXPANSION and not G.expansion):
+        if (kind == SQUEEZE and not squeeze) or (kind == EXPANSION and not expansion):
             continue
         # float frame: the longer of the two direction vectors
         ux = PX[d0h] - PX[d0q]
@@ -441,16 +456,18 @@ def evaluate(P, S, G, C, W, F, IN):
                 q = 1
                 while t + q < N and cand_v[t + q] and cand_o[t + q] == v:
                     q += 1
-                c = pocket_length(P.pos, src_c[v], prv[v], nv) + pocket_length(
-                    P.pos, nxt[v], src_w[v], nv)
+                c = pocket_length(pos, src_c[v], prv[v], nv) + pocket_length(
+                    pos, nxt[v], src_w[v], nv)
                 if c > 16 and q > 2.0 * np.log2(c):
                     G0, i0, G1, i1 = vertex_envelopes(P, v, W)
-            vk, va, vb = vertex_end(P, v, d0q, d0h, W, G0, i0, G1, i1)
+            vk, va, vb = vertex_end_arrays(X, Y, CX, CY, pos, order, nxt, prv, src_c, src_w,
+                                           v, d0q, d0h, dirs0, seg0, G0, i0, dirs1, seg1,
+                                           G1, i1)
             if vk == END_VERTEX:
                 # open if the vertex hit begins the next contact on this line
                 sv = 1 - s_sense[si]
                 srcv = src_c if sv == CCW else src_w
-                stt = S.status[sv * nv + va]
+                stt = s_status[sv * nv + va]
                 if srcv[va] == v and (stt == SEG_RECORD or stt == SEG_ABSORBED):
                     vk = END_OPEN
             IN[t, I_VEK] = vk
@@ -494,7 +511,7 @@ def evaluate(P, S, G, C, W, F, IN):
         _finish(F, t, PX, PY, r, ux, uy, 0.0, offb, 1.0 if kind == SQUEEZE else -1.0, kind,
                 _lam(PX, PY, r, ux, uy, f0), _lam(PX, PY, r, ux, uy, h0),
                 _lam(PX, PY, r, ux, uy, f1), _lam(PX, PY, r, ux, uy, h1),
-                tmin, tmax, 0.0, min_o, max_o, G.mu, P.cgx, P.cgy, P.radius)
+                tmin, tmax, 0.0, min_o, max_o, mu, cgx, cgy, radius)
 
 
 @jit
