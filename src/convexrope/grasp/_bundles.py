@@ -24,8 +24,10 @@ class PolygonData(NamedTuple):
 
     X: np.ndarray  # (n,) float: x scaled by a power of two (exact): decisions
     Y: np.ndarray  # (n,) float: y, same scale
-    PX: np.ndarray  # (n,) float: the caller's x: reported values only
-    PY: np.ndarray  # (n,) float: the caller's y
+    PX: np.ndarray  # (n,) float: x for the float measures (widths, depths,
+    #                 points): the same scaled coordinates; the shell scales
+    #                 lengths and points back to the caller's units
+    PY: np.ndarray  # (n,) float: y, the same
     nxt: np.ndarray  # (n,) int: the CCW successor of each vertex
     prv: np.ndarray  # (n,) int: the CCW predecessor (CW successor)
     visible: np.ndarray  # (n,) bool: reachable from infinity (Sec. III)
@@ -37,7 +39,7 @@ class PolygonData(NamedTuple):
     #                 layout of convexrope.core.shooting
     CY: np.ndarray  # (n+1,) float: Y[order], closed the same way
     hull: np.ndarray  # (h,) int: convex hull vertices
-    cgx: float  # area centroid, x (caller's units)
+    cgx: float  # area centroid, x (scaled units, as everything here)
     cgy: float  # area centroid, y
     radius: float  # part size R: largest centroid-vertex distance
     extent: float  # largest |coordinate|: the scale of the float filters

@@ -21,17 +21,23 @@ from ._bundles import ArcData, PolygonData, ShadowData, SurfaceData
 from .codes import CCW, CW, END_AT_HEAD
 
 
-def _shadow_data(sh) -> ShadowData:
+def _shadow_data(sh, s1: float, s2: float) -> ShadowData:
+    """The shadow bundle, clearances in the kernels' scaled units."""
     return ShadowData(
         vertex=np.ascontiguousarray(sh.vertex, dtype=np.int64),
         edge=np.ascontiguousarray(sh.edge, dtype=np.int64),
-        clearance=np.ascontiguousarray(sh.clearance, dtype=np.float64),
+        clearance=np.ascontiguousarray(sh.clearance, dtype=np.float64) * s1 * s2,
     )
 
 
-def _polygon_data(r: Ropes) -> PolygonData:
-    """The polygon bundle of ``r``: ``X, Y`` scaled by the power of two that
-    brings the largest coordinate into [0.5, 1)."""
+def _polygon_data(r: Ropes) -> tuple[PolygonData, tuple, tuple]:
+    """The polygon bundle of ``r``, and the two power-of-two factors ``(s1,
+    s2)`` that brought the largest coordinate into [0.5, 1) and their
+    inverses.  Everything in the bundle is in those scaled units, the float
+    measures (``PX``, ``PY``, centroid, radius, extent) too: no product
+    overflows or underflows at any input scale, and since scaling by a power
+    of two is exact, every float result is the caller-unit one times
+    ``s1 * s2`` exactly (the shell scales results back)."""
     n = r.n
     P = np.ascontiguousarray(r.vertices, dtype=np.float64)
     PX = np.ascontiguousarray(P[:, 0])
@@ -63,10 +69,10 @@ def _polygon_data(r: Ropes) -> PolygonData:
     cr = xs * yn - xn * ys
     area2 = cr.sum()
     inv1, inv2 = 1.0 / s1, 1.0 / s2
-    cgx = float(((xs + xn) * cr).sum() / (3.0 * area2) + x0) * inv1 * inv2
-    cgy = float(((ys + yn) * cr).sum() / (3.0 * area2) + y0) * inv1 * inv2
+    cgx = float(((xs + xn) * cr).sum() / (3.0 * area2) + x0)
+    cgy = float(((ys + yn) * cr).sum() / (3.0 * area2) + y0)
     data = PolygonData(
-        X=X, Y=Y, PX=PX, PY=PY,
+        X=X, Y=Y, PX=X, PY=Y,
         nxt=np.ascontiguousarray(nxt), prv=np.ascontiguousarray(prv),
         visible=np.ascontiguousarray(r.visible),
         src_c=np.ascontiguousarray(r.ccw_source, dtype=np.int64),
@@ -75,10 +81,10 @@ def _polygon_data(r: Ropes) -> PolygonData:
         CX=np.ascontiguousarray(X[closed]), CY=np.ascontiguousarray(Y[closed]),
         hull=np.ascontiguousarray(r.hull, dtype=np.int64),
         cgx=cgx, cgy=cgy,
-        radius=float(np.hypot(X - cgx * s1 * s2, Y - cgy * s1 * s2).max()) * inv1 * inv2,
-        extent=amax,
+        radius=float(np.hypot(X - cgx, Y - cgy).max()),
+        extent=amax * s1 * s2,
     )
-    return data
+    return data, (s1, s2), (inv1, inv2)
 
 
 class _Context:
@@ -90,6 +96,10 @@ class _Context:
     n, m : int
         Number of vertices and of surfaces.
     P : PolygonData
+        In the kernels' scaled units (see :func:`_polygon_data`).
+    scale, unscale : (float, float)
+        The two power-of-two factors from the caller's units to the scaled
+        ones, and back (two steps each, so that neither overflows).
     S : SurfaceData
     A : ArcData
         The single-vertex arcs.
@@ -102,9 +112,11 @@ class _Context:
     def __init__(self, r: Ropes):
         self.ropes = r
         self.n = r.n
-        self.P = P = _polygon_data(r)
+        self.P, self.scale, self.unscale = _polygon_data(r)
+        P = self.P
+        s1, s2 = self.scale
         cs, ws = r.ccw_shadow, r.cw_shadow
-        cols = KS.build_surfaces(P, _shadow_data(cs), _shadow_data(ws))
+        cols = KS.build_surfaces(P, _shadow_data(cs, s1, s2), _shadow_data(ws, s1, s2))
         sense = cols[2]
         head = cols[0]
         m = head.shape[0]
@@ -113,7 +125,7 @@ class _Context:
         pt = np.full((m, 2), np.nan)
         for sn, sh in ((CCW, cs), (CW, ws)):
             sel = np.flatnonzero(sense == sn)
-            pt[sel] = sh.point[head[sel]]
+            pt[sel] = sh.point[head[sel]] * s1 * s2
         zero = cols[7] == END_AT_HEAD
         pt[zero, 0] = P.PX[head[zero]]
         pt[zero, 1] = P.PY[head[zero]]

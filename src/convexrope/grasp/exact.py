@@ -10,13 +10,13 @@ cannot decide come here.  This is slow, and rare.
 
 from __future__ import annotations
 
+import math
 from fractions import Fraction
 
 import numpy as np
 
 from . import codes as K
 from ._context import _Context
-from .gripper import Gripper
 
 
 def _frac_pt(ctx, v):
@@ -96,11 +96,13 @@ def _rec_tuple(ctx: _Context, rid: int, row: np.ndarray, qs: int, hs: int):
     return (v, qs, hs, v, int(row[K.I_VEK]), int(row[K.I_VEA]), int(row[K.I_VEB]))
 
 
-def resolve(ctx: _Context, gripper: Gripper, surface: np.ndarray, IN: np.ndarray) -> None:
+def resolve(ctx: _Context, gripper, surface: np.ndarray, IN: np.ndarray) -> None:
     """Decide, with Fractions, the tests the float filter left open for the
     rows of ``IN`` whose status is ``UNDECIDED`` (bits ``UNSURE_*`` of
     ``I_UNDECIDED``: the openings, the overlap of the depth ranges, the
-    palm); set their status to ``FEASIBLE`` or ``REJECTED``.  ``surface`` is
+    palm); set their status to ``FEASIBLE`` or ``REJECTED``.  ``gripper``
+    holds the lengths in the kernels' scaled units, as the coordinates
+    (:func:`convexrope.grasp.planner._scaled_gripper`).  ``surface`` is
     the candidates' first surface (it gives a vertex contact its
     direction)."""
     S = ctx.S
@@ -120,8 +122,9 @@ def resolve(ctx: _Context, gripper: Gripper, surface: np.ndarray, IN: np.ndarray
             bx, by = _frac_pt(ctx, r1[0])
             cr = ux * (by - ay) - uy * (bx - ax)
             w2 = cr * cr / (ux * ux + uy * uy)
-            if unc & K.UNSURE_MIN_OPENING and w2 < Fraction(gripper.min_opening) ** 2:
-                ok = False
+            lo = gripper.min_opening  # scaled units: inf when the scaling overflowed,
+            if unc & K.UNSURE_MIN_OPENING and (lo == math.inf or w2 < Fraction(lo) ** 2):
+                ok = False  # and then no width of this part reaches it
             if unc & K.UNSURE_MAX_OPENING and w2 > Fraction(gripper.max_opening) ** 2:
                 ok = False
         if ok and unc & K.UNSURE_END1:

@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 import numbers
 from collections.abc import Iterator
+from typing import NamedTuple
 
 import numpy as np
 
@@ -134,28 +135,55 @@ def _candidates(ctx: _Context, angle_tol: float, chunk: int):
                 yield "tol", a[keep], b[keep]
 
 
-def _gripper_data(gripper: Gripper, kinds: tuple) -> GripperData:
-    """The scalars the kernels read: the gripper and the kinds asked for."""
+class _ScaledGripper(NamedTuple):
+    """The gripper's lengths in the kernels' scaled units (an overflow to inf
+    or an underflow to 0 there decides as the exact comparison would)."""
+
+    min_opening: float
+    max_opening: float
+    finger_length: float
+    mu: float
+
+
+def _scaled_gripper(gripper: Gripper, scale: tuple) -> _ScaledGripper:
+    s1, s2 = scale
+    return _ScaledGripper(gripper.min_opening * s1 * s2, gripper.max_opening * s1 * s2,
+                          gripper.finger_length * s1 * s2, gripper.mu)
+
+
+def _gripper_data(gripper: _ScaledGripper, kinds: tuple) -> GripperData:
+    """The scalars the kernels read: the (scaled) gripper and the kinds asked for."""
     return GripperData(gripper.min_opening, gripper.max_opening, gripper.finger_length,
                        gripper.mu, KINDS[K.SQUEEZE] in kinds, KINDS[K.EXPANSION] in kinds)
 
 
+#: Columns of the F table that are lengths or points: scaled back by the shell.
+_LENGTH_COLUMNS = np.array([K.F_WIDTH, K.F_MX, K.F_MY, K.F_PX, K.F_PY, K.F_TMIN, K.F_TMAX,
+                            K.F_TSTAR, K.F_OVERLAP, K.F_MARGIN,
+                            *range(K.F_R0, K.F_R0 + 4), *range(K.F_R1, K.F_R1 + 4)])
+
+
 def _evaluate(ctx: _Context, gripper: Gripper, kinds: tuple, mode, a, b):
     """The feasible rows (F, IN) of one batch of candidates (see
-    :func:`_candidates` for ``mode``, ``a``, ``b``)."""
+    :func:`_candidates` for ``mode``, ``a``, ``b``), F in the caller's units."""
     N = a.shape[0]
     F = np.empty((N, K.N_F))
     IN = np.empty((N, K.N_I), np.int64)
-    G = _gripper_data(gripper, kinds)
+    scaled = _scaled_gripper(gripper, ctx.scale)
+    G = _gripper_data(scaled, kinds)
     C = Candidates(surface=a, other=b, vertex=np.full(N, mode == "sv"))
     if mode == "tol":
         KE.evaluate_tol(ctx.P, ctx.S, G, C, F, IN)
     else:
         KE.evaluate(ctx.P, ctx.S, G, C, envelope_work(ctx.n), F, IN)
         if (IN[:, K.I_STATUS] == K.UNDECIDED).any():
-            resolve(ctx, gripper, a, IN)
+            resolve(ctx, scaled, a, IN)
     keep = IN[:, K.I_STATUS] == K.FEASIBLE
-    return F[keep], IN[keep]
+    F, IN = F[keep], IN[keep]
+    u1, u2 = ctx.unscale  # exact: powers of two, in two steps
+    F[:, _LENGTH_COLUMNS] *= u1
+    F[:, _LENGTH_COLUMNS] *= u2
+    return F, IN
 
 
 def _feasible_chunks(ctx, gripper, angle_tol, kinds, chunk):

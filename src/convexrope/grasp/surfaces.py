@@ -78,7 +78,8 @@ class Surfaces:
         head = P[S.head]
         self.length = np.einsum("ij,ij->i", head - far, d)
         start = np.einsum("ij,ij->i", P[S.start] - far, d)
-        self.clearance = S.clearance.copy()
+        u1, u2 = ctx.unscale
+        self.clearance = S.clearance * u1 * u2  # the kernels' units back to the caller's
         self.depth = np.stack([start, self.length + self.clearance], axis=1)
         self.open_end = S.end_kind == END_OPEN
         for a in (self.sense, self.head, self.source, self.surface, self.approach,
