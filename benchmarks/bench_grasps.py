@@ -76,22 +76,10 @@ def comb(n, rng=None):
 
 
 def gear(n, rng=None):
+    import polygons  # tests/support/polygons.py
+
     t = max(n // 16, 1)
-    tooth, depth = 2, 2
-    body = 2 * tooth * (2 * t + 1)
-    h = body // 2
-    step = body // (2 * t + 1)
-    side = [(-h, -h)]
-    for k in range(t):
-        x = -h + step * (2 * k + 1)
-        side += [(x, -h), (x, -h - depth), (x + tooth, -h - depth), (x + tooth, -h)]
-    out = []
-    for rot in range(4):
-        for x, y in side:
-            for _ in range(rot):
-                x, y = -y, x
-            out.append((x, y))
-    return np.array(out, dtype=float)
+    return np.array(polygons.gear(t, body=4 * (2 * t + 1), tooth=2, depth=2), dtype=float)
 
 
 def fig10(n, rng=None):

@@ -8,19 +8,15 @@ import json
 import math
 import random
 
+import naive_grasps
 import numpy as np
+import polygons
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from numba import njit
-
-try:
-    from . import naive_grasps, polygons
-except ImportError:  # tests/ on sys.path
-    import naive_grasps
-    import polygons
-
 from paths import DOCS
+from polygons import gear
 
 import convexrope
 from convexrope.grasp import Contact, Grasp, Grasps, Gripper, Surfaces, codes, grasps, iter_grasps
@@ -62,22 +58,6 @@ def rect_comb(teeth, w=2, gap=2, h=6, base=2):
     return [(0, 0), (L, 0)] + top[::-1]
 
 
-def gear(teeth_per_side=3, body=14, tooth=2, depth=2):
-    """A square body with rectangular teeth on every side, 4-fold symmetric
-    (so its tooth tips are collinear and opposite flanks exactly parallel)."""
-    h = body // 2
-    step = body // (2 * teeth_per_side + 1)
-    side = [(-h, -h)]
-    for k in range(teeth_per_side):
-        x = -h + step * (2 * k + 1)
-        side += [(x, -h), (x, -h - depth), (x + tooth, -h - depth), (x + tooth, -h)]
-    out = []
-    for rot in range(4):
-        for x, y in side:
-            for _ in range(rot):
-                x, y = -y, x
-            out.append((x, y))
-    return out
 
 
 DESIGNED = {

@@ -540,3 +540,21 @@ FIXTURES = {
     "leftmost_ties": [(0, 0), (4, 0), (4, 4), (0, 4), (0, 3), (2, 2), (0, 1)],
     "comb_small": comb(3, 6),
 }
+
+
+def gear(teeth_per_side=3, body=14, tooth=2, depth=2):
+    """A square body with rectangular teeth on every side, 4-fold symmetric
+    (so its tooth tips are collinear and opposite flanks exactly parallel)."""
+    h = body // 2
+    step = body // (2 * teeth_per_side + 1)
+    side = [(-h, -h)]
+    for k in range(teeth_per_side):
+        x = -h + step * (2 * k + 1)
+        side += [(x, -h), (x, -h - depth), (x + tooth, -h - depth), (x + tooth, -h)]
+    out = []
+    for rot in range(4):
+        for x, y in side:
+            for _ in range(rot):
+                x, y = -y, x
+            out.append((x, y))
+    return out
