@@ -242,11 +242,16 @@ def compile_notice() -> None:
             "and numba cache; about 15-30 s)")
 
 
+def _bar_shown(items, total_vertices: int) -> bool:
+    """Whether :func:`progress` draws a bar for ``items``."""
+    tty = hasattr(sys.stderr, "isatty") and sys.stderr.isatty()
+    return not (state().quiet or not tty
+                or (len(items) < 2 and total_vertices < PROGRESS_MIN_VERTICES))
+
+
 def progress(items, label: str, total_vertices: int):
     """Items, with a progress bar on a terminal for long work."""
-    st = state()
-    tty = hasattr(sys.stderr, "isatty") and sys.stderr.isatty()
-    if st.quiet or not tty or (len(items) < 2 and total_vertices < PROGRESS_MIN_VERTICES):
+    if not _bar_shown(items, total_vertices):
         yield from items
         return
     with click.progressbar(items, label=label, file=sys.stderr, show_pos=True) as bar:
@@ -263,13 +268,20 @@ def analyse(res: cio.ReadResult, fn, label: str = "analysing") -> list:
         exit code 1; the other polygons go on.
     """
     out = []
-    total = sum(len(r.vertices) for r in res)
+    items = list(res)
+    total = sum(len(r.vertices) for r in items if r.vertices is not None)
     compile_notice()
-    for rec in progress(list(res), label, total):
+    # One polygon: a note before long work (a bar of one item says nothing);
+    # several: the bar on a terminal, else a note before each long one.
+    bar = len(items) > 1 and _bar_shown(items, total)
+    for rec in (progress(items, label, total) if len(items) > 1 else items):
         if rec.error is not None:
             error(str(rec.error))
             out.append((rec, None, rec.error))
             continue
+        n = len(rec.vertices)
+        if n >= PROGRESS_MIN_VERTICES and not bar:
+            say(f"{label} {rec.name}: {n:,} vertices")
         try:
             out.append((rec, fn(rec), None))
         except InvalidPolygonError as exc:

@@ -21,6 +21,17 @@ from ..io import documents
 #: The image formats figures are written in.
 IMAGE_FORMATS = ("png", "svg", "pdf")
 
+#: Rows formatted at once when a long table or CSV is streamed.
+CHUNK_ROWS = documents.CHUNK_ROWS
+
+#: Tables longer than this print as text even on a colour terminal (rich
+#: lays a table out whole, in memory).
+RICH_MAX_ROWS = 5_000
+
+#: Outputs of at least this many vertices get a note on standard error
+#: before they are written (as :data:`~convexrope.cli._common.PROGRESS_MIN_VERTICES`).
+BIG_OUTPUT_VERTICES = 20_000
+
 
 # --------------------------------------------------------------------------
 # Numbers as text
@@ -167,13 +178,51 @@ def echo_lines(lines) -> None:
         click.echo(line)
 
 
-def echo_csv(header: list[str], rows) -> None:
-    """Print ``header`` and ``rows`` as CSV (``\\n`` line ends)."""
+def write_text(text: str) -> None:
+    """Write ``text`` to standard output as it is (no line end added)."""
+    click.echo(text, nl=False, color=True)  # color=True: no scan for ANSI codes
+
+
+def write_pieces(pieces, chars: int = documents.WRITE_CHARS) -> None:
+    """Write the strings ``pieces`` to standard output, joined into blocks of
+    about ``chars`` characters (memory: one block, not the whole output)."""
+    buf: list[str] = []
+    size = 0
+    for piece in pieces:
+        buf.append(piece)
+        size += len(piece)
+        if size >= chars:
+            write_text("".join(buf))
+            buf.clear()
+            size = 0
+    if buf:
+        write_text("".join(buf))
+
+
+def csv_text(rows) -> str:
+    """``rows`` as CSV lines (``\\n`` line ends)."""
     buf = io.StringIO()
-    w = csv.writer(buf, lineterminator="\n")
-    w.writerow(header)
-    w.writerows(rows)
-    click.echo(buf.getvalue(), nl=False)
+    csv.writer(buf, lineterminator="\n").writerows(rows)
+    return buf.getvalue()
+
+
+def echo_csv(header: list[str], rows=(), chunks=()) -> None:
+    """Print ``header`` and ``rows`` as CSV (``\\n`` line ends), then the
+    CSV text ``chunks``; streamed by :data:`CHUNK_ROWS` rows."""
+
+    def pieces():
+        yield csv_text([header])
+        block = []
+        for row in rows:
+            block.append(row)
+            if len(block) >= CHUNK_ROWS:
+                yield csv_text(block)
+                block = []
+        if block:
+            yield csv_text(block)
+        yield from chunks
+
+    write_pieces(pieces())
 
 
 def write_stdout_bytes(data: bytes) -> None:
@@ -216,7 +265,7 @@ def image_format(path: str, hint: str, forced: str | None = None,
     return ext
 
 
-def result_records(res, results: list, kind: str, record, polygon) -> list:
+def result_records(res, results: list, kind: str, record, polygon, lazy: bool = False) -> list:
     """The results of a polygon document, one per polygon of ``res``.
 
     Parameters
@@ -230,18 +279,31 @@ def result_records(res, results: list, kind: str, record, polygon) -> list:
         An analysis to its JSON (:mod:`convexrope.io.documents`).
     polygon : callable
         An analysis to the vertices it analysed.
+    lazy : bool
+        The polygons' vertices as :class:`~convexrope.io.documents.Column`
+        (for :func:`~convexrope.io.documents.write_json`).
     """
     out = []
     for rec, value, err in results:
-        d = documents.result_base(rec, fmt=res.format, error=err,
+        d = documents.result_base(rec, fmt=res.format, error=err, lazy=lazy,
                                   vertices=None if value is None else polygon(value))
         d[kind] = None if value is None else record(value)
         out.append(d)
     return out
 
 
+def big_output_note(results, what: str) -> None:
+    """A note on standard error before writing ``what`` of many vertices
+    (:data:`BIG_OUTPUT_VERTICES`; silenced by --quiet)."""
+    from ._common import say
+
+    n = sum(len(rec.vertices) for rec, v, _ in results if v is not None)
+    if n >= BIG_OUTPUT_VERTICES:
+        say(f"note: writing {what} of {n:,} vertices")
+
+
 def echo_results(res, results, out: JsonOut, as_csv: bool, *, polygon, record,
-                 csv_header, csv_rows, text) -> None:
+                 csv_header, csv_rows, text, csv_chunks=None) -> None:
     """Print the analyses of a file: one document under ``--json``, the CSV
     rows under ``--csv``, else ``text(record, analysis)`` of each polygon
     analysed, a blank line between two.
@@ -260,12 +322,24 @@ def echo_results(res, results, out: JsonOut, as_csv: bool, *, polygon, record,
         ``(polygon index, analysis)`` to rows.
     text : callable
         ``(record, analysis)``: prints its text.
+    csv_chunks : callable, optional
+        ``(polygon index, analysis)`` to CSV text in pieces, instead of
+        ``csv_rows``.
+
+    JSON and CSV are written as they are made (a few thousand rows at a
+    time): the record may hold :class:`~convexrope.io.documents.Column`
+    arrays.
     """
     if out.as_json:
-        out.results(result_records(res, results, out.kind, record, polygon))
+        big_output_note(results, "the JSON document")
+        out.results(result_records(res, results, out.kind, record, polygon, lazy=True))
     elif as_csv:
-        echo_csv(csv_header, (row for rec, v, _ in results if v is not None
-                              for row in csv_rows(rec.index, v)))
+        big_output_note(results, "the CSV")
+        good = [(rec, v) for rec, v, _ in results if v is not None]
+        if csv_chunks is not None:
+            echo_csv(csv_header, chunks=(c for rec, v in good for c in csv_chunks(rec.index, v)))
+        else:
+            echo_csv(csv_header, (row for rec, v in good for row in csv_rows(rec.index, v)))
     else:
         good = [(rec, v) for rec, v, _ in results if v is not None]
         for k, (rec, v) in enumerate(good):
@@ -306,9 +380,12 @@ class JsonOut:
         self.printed = False
 
     def echo(self, doc: dict) -> None:
-        """Print ``doc``, indented as ``--indent`` says."""
-        click.echo(documents.dumps(doc, self.indent))
+        """Print ``doc``, indented as ``--indent`` says; written as it is
+        encoded (:func:`~convexrope.io.documents.write_json`), so its
+        :class:`~convexrope.io.documents.Column` arrays are never whole text."""
         self.printed = True
+        documents.write_json(doc, write_text, self.indent)
+        write_text("\n")
 
     def results(self, results: list) -> None:
         """Print a polygon document of ``results`` (with the extra fields)."""

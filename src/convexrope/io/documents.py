@@ -42,6 +42,14 @@ vertex's arc, a ray that escapes); an infinite number is the string ``"inf"``
 (``"-inf"``), since JSON has no infinity.
 
 :func:`from_json` reads a document back: the polygons, re-analysed.
+
+Large documents are written as a stream: :func:`ropes_record` and
+:func:`result_base` with ``lazy=True`` keep the per-vertex arrays as
+:class:`Column` (numpy arrays and their encoding rule), and
+:func:`write_json` / :func:`iter_json` encode them by :data:`CHUNK_ROWS`
+items, to exactly the text of :func:`dumps` of the lists (``json.dumps``,
+any ``indent``).  The numbers of a chunk go through orjson when it is
+installed, their notation then made Python's (see :func:`_python_floats`).
 """
 
 from __future__ import annotations
@@ -51,6 +59,11 @@ import math
 from functools import lru_cache
 
 import numpy as np
+
+try:  # a fast encoder of the numbers of large arrays (its text is checked to be Python's)
+    import orjson as _orjson
+except ImportError:  # pragma: no cover - then json alone, to the same text
+    _orjson = None
 
 from .._version import __version__
 
@@ -65,6 +78,8 @@ RESULT_KINDS = ("polygons", "ropes", "grasps", "demo")
 def jsonable(obj):
     """``obj`` with numpy values as Python ones, tuples as lists, NaN as
     ``None`` and infinities as ``"inf"`` / ``"-inf"``."""
+    if isinstance(obj, Column):
+        return obj.tolist()
     if isinstance(obj, dict):
         return {str(k): jsonable(v) for k, v in obj.items()}
     if isinstance(obj, (list, tuple)):
@@ -85,8 +100,9 @@ def jsonable(obj):
 
 
 def dumps(doc, indent: int | None = None) -> str:
-    """JSON text of ``doc`` (made :func:`jsonable`; strict: no NaN/Infinity)."""
-    return json.dumps(jsonable(doc), indent=indent, allow_nan=False)
+    """JSON text of ``doc`` (made :func:`jsonable`; strict: no NaN/Infinity).
+    ``doc`` may hold :class:`Column` arrays: the text is that of their lists."""
+    return "".join(iter_json(doc, indent))
 
 
 def number(v):
@@ -120,6 +136,247 @@ def parse_number(v: str | float | None) -> float:
     return float(v)
 
 
+# --------------------------------------------------------------------------
+# Streamed writing: large per-vertex arrays chunk by chunk
+# --------------------------------------------------------------------------
+#: Items of a :class:`Column` encoded at once by :func:`iter_json`.
+CHUNK_ROWS = 1 << 12
+
+#: :func:`write_json` passes text on in pieces of about this many characters.
+WRITE_CHARS = 1 << 20
+
+_COLUMN_KINDS = ("int", "bool", "number", "pairs", "points")
+
+
+class _Raw:
+    """An item whose ``repr`` is its JSON text (inside ``repr`` of a list)."""
+
+    __slots__ = ("text",)
+
+    def __init__(self, text: str):
+        self.text = text
+
+    def __repr__(self) -> str:
+        return self.text
+
+
+_NULL, _INF, _NINF = _Raw("null"), _Raw('"inf"'), _Raw('"-inf"')
+
+
+class Column:
+    """A per-vertex array of a document kept as numpy, for :func:`iter_json`
+    and :func:`write_json` to encode chunk by chunk.
+
+    Its text is that of :meth:`tolist` (what :func:`jsonable` makes of it),
+    so a document reads back the same whether its arrays are lists or
+    columns.
+
+    Parameters
+    ----------
+    values : array
+        One value per vertex: shape (n,) or, for ``pairs`` and ``points``,
+        (n, 2).
+    kind : {'int', 'bool', 'number', 'pairs', 'points'}
+        ``int``: integers; ``bool``: ``true``/``false``; ``number``: floats
+        by :func:`number` (NaN ``null``, infinities ``"inf"``); ``pairs``:
+        ``[x, y]``, each by :func:`number`; ``points``: ``[x, y]`` or
+        ``null`` for a row with a NaN (an absent point).
+    """
+
+    __slots__ = ("values", "kind")
+
+    def __init__(self, values, kind: str):
+        if kind not in _COLUMN_KINDS:
+            raise ValueError(f"unknown column kind {kind!r}")
+        self.values = np.asarray(values)
+        self.kind = kind
+
+    def __len__(self) -> int:
+        return len(self.values)
+
+    def __repr__(self) -> str:
+        return f"Column({self.kind}, n={len(self)})"
+
+    def tolist(self) -> list:
+        """The values as the JSON-ready list (what :func:`jsonable` gives)."""
+        if self.kind in ("int", "bool"):
+            return self.values.tolist()
+        if self.kind == "points":
+            return jsonable(_pts(self.values))
+        return jsonable(self.values.astype(float).tolist())
+
+    def _items(self, a, raw: bool) -> list:
+        """Chunk ``a`` as a JSON-ready list: NaN ``None``, infinities
+        ``"inf"``; with ``raw`` those as items whose ``repr`` is their text
+        (booleans then as ``"true"``/``"false"``)."""
+        kind = self.kind
+        if kind == "bool":
+            return list(map(_BOOL_TEXT.__getitem__, a.tolist())) if raw else a.tolist()
+        if kind == "int":
+            return a.tolist()
+        null, inf, ninf = (_NULL, _INF, _NINF) if raw else (None, "inf", "-inf")
+        a = a.astype(float, copy=False)
+        items = a.tolist()
+
+        def special(v):
+            return null if v != v else (inf if v > 0 else ninf)
+
+        if kind == "number":
+            for i in np.flatnonzero(~np.isfinite(a)).tolist():
+                items[i] = special(items[i])
+            return items
+        bad = ~np.isfinite(a)
+        if kind == "points":
+            for i in np.flatnonzero(np.isnan(a).any(axis=1)).tolist():
+                items[i] = null
+                bad[i] = False
+        for i, k in np.argwhere(bad).tolist():
+            items[i][k] = special(items[i][k])
+        return items
+
+    def _compact(self, a) -> str:
+        """Chunk ``a`` as JSON items joined by ``", "`` (no brackets)."""
+        if _orjson is not None and self.kind in ("int", "bool"):
+            data = _orjson.dumps(np.ascontiguousarray(a), option=_orjson.OPT_SERIALIZE_NUMPY)
+            return data[1:-1].replace(b",", b", ").decode("ascii")
+        if _orjson is not None:
+            fin = np.isfinite(a)
+            if not (np.abs(a[fin]) >= 1e16).any():  # else Python's exponents: json below
+                if fin.all():
+                    data = _orjson.dumps(np.ascontiguousarray(a),
+                                         option=_orjson.OPT_SERIALIZE_NUMPY)
+                else:
+                    data = _orjson.dumps(self._items(a, False))
+                return _python_floats(data)[1:-1].replace(b",", b", ").decode("ascii")
+        return json.dumps(self._items(a, False), allow_nan=False)[1:-1]
+
+    def iter_text(self, indent: int | None = None, level: int = 0):
+        """The JSON text of the column as it stands at nesting ``level``, in
+        pieces of :data:`CHUNK_ROWS` items."""
+        n = len(self.values)
+        if n == 0:
+            yield "[]"
+            return
+        pad1 = None if indent is None else "\n" + " " * (indent * (level + 1))
+        yield "[" if pad1 is None else "[" + pad1
+        sep = ", " if pad1 is None else "," + pad1
+        pairs = self.kind in ("pairs", "points")
+        if pad1 is not None and pairs:
+            pad2 = "\n" + " " * (indent * (level + 2))
+            row = "[" + pad2 + "%r," + pad2 + "%r" + pad1 + "]"
+        for start in range(0, n, CHUNK_ROWS):
+            chunk = self.values[start:start + CHUNK_ROWS]
+            if start:
+                yield sep
+            if pad1 is None:
+                yield self._compact(chunk)
+                continue
+            items = self._items(chunk, True)
+            if self.kind == "bool":
+                yield sep.join(items)
+            elif pairs:
+                yield sep.join([row % tuple(p) if isinstance(p, list) else repr(p)
+                                for p in items])
+            else:  # numbers: no item's text has ", "
+                yield repr(items)[1:-1].replace(", ", sep)
+        yield "]" if pad1 is None else "\n" + " " * (indent * level) + "]"
+
+
+def _python_floats(data: bytes) -> bytes:
+    """orjson's compact text ``data`` of numbers below 1e16 with every float
+    as ``json.dumps`` writes it.
+
+    Both write the shortest digits that read back; they differ only in the
+    notation of some numbers: orjson's exponents (``1e-7``, Python
+    ``1e-07``) and its fixed notation below 1e-4 (``0.00001``, Python
+    ``1e-05``).  Every number with an ``e`` or a ``0.0000`` is written
+    again by ``float.__repr__`` (a no-op where they agree)."""
+    if b"e" not in data and b"0.0000" not in data:
+        return data
+    spans = set()
+    for mark in (b"e", b"0.0000"):
+        i = data.find(mark)
+        while i >= 0:
+            start = max(data.rfind(b",", 0, i), data.rfind(b"[", 0, i)) + 1
+            ends = [k for k in (data.find(b",", i), data.find(b"]", i)) if k >= 0]
+            stop = min(ends) if ends else len(data)
+            spans.add((start, stop))
+            i = data.find(mark, stop)
+    out, pos = [], 0
+    for start, stop in sorted(spans):
+        out += [data[pos:start], repr(float(data[start:stop])).encode("ascii")]
+        pos = stop
+    out.append(data[pos:])
+    return b"".join(out)
+
+
+_BOOL_TEXT = ("false", "true")
+
+
+def _has_column(obj) -> bool:
+    if isinstance(obj, Column):
+        return True
+    if isinstance(obj, dict):
+        return any(_has_column(v) for v in obj.values())
+    if isinstance(obj, (list, tuple)):
+        return any(_has_column(v) for v in obj)
+    return False
+
+
+def _iter(obj, indent, level, lazy):
+    if isinstance(obj, Column):
+        yield from obj.iter_text(indent, level)
+        return
+    if not lazy:
+        text = json.dumps(jsonable(obj), indent=indent, allow_nan=False)
+        if indent is not None and level:
+            text = text.replace("\n", "\n" + " " * (indent * level))
+        yield text
+        return
+    pad = None if indent is None else "\n" + " " * (indent * (level + 1))
+    sep = ", " if pad is None else "," + pad
+    if isinstance(obj, dict):
+        items = [(json.dumps(str(k)) + ": ", v) for k, v in obj.items()]
+        yield "{" if pad is None else "{" + pad
+        close = "}"
+    else:
+        items = [("", v) for v in obj]
+        yield "[" if pad is None else "[" + pad
+        close = "]"
+    for k, (key, v) in enumerate(items):
+        yield sep + key if k else key
+        yield from _iter(v, indent, level + 1, _has_column(v))
+    yield close if pad is None else "\n" + " " * (indent * level) + close
+
+
+def iter_json(doc, indent: int | None = None):
+    """The text of :func:`dumps` in pieces: a :class:`Column` of ``doc`` by
+    :data:`CHUNK_ROWS` items, so that the whole text of a large document is
+    never in memory at once.  The pieces join to exactly ``json.dumps`` of
+    :func:`jsonable` of ``doc`` (``indent`` as there).
+
+    >>> "".join(iter_json({"a": Column(np.array([1.5, np.inf, np.nan]), "number")}))
+    '{"a": [1.5, "inf", null]}'
+    """
+    return _iter(doc, indent, 0, _has_column(doc))
+
+
+def write_json(doc, write, indent: int | None = None, chars: int = WRITE_CHARS) -> None:
+    """Write the text of :func:`dumps` of ``doc`` by ``write(str)`` calls of
+    about ``chars`` characters each (memory: a few chunks, not the document)."""
+    buf: list[str] = []
+    size = 0
+    for piece in iter_json(doc, indent):
+        buf.append(piece)
+        size += len(piece)
+        if size >= chars:
+            write("".join(buf))
+            buf.clear()
+            size = 0
+    if buf:
+        write("".join(buf))
+
+
 
 # --------------------------------------------------------------------------
 # Pieces
@@ -128,39 +385,69 @@ def _pts(a) -> list:
     return [None if np.isnan(p).any() else [float(p[0]), float(p[1])] for p in np.asarray(a)]
 
 
-def ropes_record(r) -> dict:
-    """The ``ropes`` object of a result: everything in a :class:`~convexrope.Ropes`."""
+def ropes_record(r, lazy: bool = False) -> dict:
+    """The ``ropes`` object of a result: everything in a :class:`~convexrope.Ropes`.
+
+    With ``lazy`` the per-vertex arrays are :class:`Column` views of the
+    result's arrays (no Python list per vertex): :func:`write_json` and
+    :func:`iter_json` encode them chunk by chunk, to the same text."""
+    if lazy:
+        def ints(a):
+            return Column(a, "int")
+
+        def pts(a):
+            return Column(a, "points")
+
+        def flags(a):
+            return Column(a, "bool")
+
+        def numbers(a):
+            return Column(np.asarray(a, dtype=float), "number")
+    else:
+        def ints(a):
+            return a.tolist()
+
+        pts = _pts
+
+        def flags(a):
+            return a.tolist()
+
+        def numbers(a):
+            return jsonable(np.asarray(a, dtype=float))
     d = {
         "n": int(r.n),
         "input_ccw": bool(r.input_ccw),
         "start": int(r.start),
-        "hull": r.hull.tolist(),
-        "hull_boundary": r.hull_boundary.tolist(),
-        "visible": r.visible.tolist(),
-        "hidden": r.hidden.tolist(),
-        "ccw_source": r.ccw_source.tolist(),
-        "cw_source": r.cw_source.tolist(),
-        "raw_ccw_source": r.raw_ccw_source.tolist(),
-        "raw_cw_source": r.raw_cw_source.tolist(),
-        "arc_start": _pts(r.arc_start),
-        "arc_end": _pts(r.arc_end),
-        "arc_angles": _pts(r.arc_angles),
+        "hull": ints(r.hull),
+        "hull_boundary": ints(r.hull_boundary),
+        "visible": flags(r.visible),
+        "hidden": ints(r.hidden),
+        "ccw_source": ints(r.ccw_source),
+        "cw_source": ints(r.cw_source),
+        "raw_ccw_source": ints(r.raw_ccw_source),
+        "raw_cw_source": ints(r.raw_cw_source),
+        "arc_start": pts(r.arc_start),
+        "arc_end": pts(r.arc_end),
+        "arc_angles": pts(r.arc_angles),
     }
     for name, sh in (("ccw_shadow", r.ccw_shadow), ("cw_shadow", r.cw_shadow)):
         d[name] = {
-            "edge": sh.edge.tolist(),
-            "vertex": sh.vertex.tolist(),
-            "point": _pts(sh.point),
-            "clearance": jsonable(np.asarray(sh.clearance, dtype=float)),
+            "edge": ints(sh.edge),
+            "vertex": ints(sh.vertex),
+            "point": pts(sh.point),
+            "clearance": numbers(sh.clearance),
         }
     d["stats"] = jsonable(r.stats)
     d["holes_ignored"] = int(r.holes_ignored)
     return d
 
 
-def polygon_record(vertices, holes: int = 0) -> dict:
+def polygon_record(vertices, holes: int = 0, lazy: bool = False) -> dict:
+    """The ``polygon`` of a result; with ``lazy`` its vertices are a
+    :class:`Column` (see :func:`ropes_record`)."""
     v = np.asarray(vertices, dtype=float).reshape(-1, 2)
-    return {"vertices": v.tolist(), "n": int(len(v)), "holes_ignored": int(holes)}
+    return {"vertices": Column(v, "pairs") if lazy else v.tolist(), "n": int(len(v)),
+            "holes_ignored": int(holes)}
 
 
 def error_record(exc: BaseException) -> dict:
@@ -175,9 +462,11 @@ def error_record(exc: BaseException) -> dict:
 
 def result_base(rec=None, *, index: int = 0, name: str | None = None, source: str = "<input>",
                 fmt: str | None = None, vertices=None, holes: int = 0,
-                properties: dict | None = None, error: BaseException | None = None) -> dict:
+                properties: dict | None = None, error: BaseException | None = None,
+                lazy: bool = False) -> dict:
     """The fields every result has.  ``rec`` may be a
-    :class:`~convexrope.io.PolygonRecord` giving them."""
+    :class:`~convexrope.io.PolygonRecord` giving them; ``lazy``: see
+    :func:`polygon_record`."""
     if rec is not None:
         index, name, source = rec.index, rec.name, rec.source
         holes, properties = rec.holes, rec.properties
@@ -190,7 +479,7 @@ def result_base(rec=None, *, index: int = 0, name: str | None = None, source: st
         "source": source,
         "format": fmt,
         "properties": jsonable(properties or {}),
-        "polygon": None if vertices is None else polygon_record(vertices, holes),
+        "polygon": None if vertices is None else polygon_record(vertices, holes, lazy),
         "error": None if error is None else error_record(error),
     }
 
