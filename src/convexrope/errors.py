@@ -40,7 +40,7 @@ from types import ModuleType
 __all__ = [
     "ConvexRopeError", "InvalidPolygonError", "ParseError", "UnknownFormatError",
     "MissingDependencyError", "MeshError", "SectionError", "ImageError", "CertificateError",
-    "ConvexRopeWarning", "SectionWarning", "ImageWarning", "require",
+    "ConvexRopeWarning", "SectionWarning", "ImageWarning", "missing", "require",
 ]
 
 
@@ -138,6 +138,13 @@ class ImageWarning(ConvexRopeWarning):
     """A contour was skipped or is suspect (the message names it)."""
 
 
+def missing(what: str, package: str, extra: str) -> MissingDependencyError:
+    """The error saying that ``what`` needs ``package`` and which extra of
+    convexrope brings it (raised by :func:`require`, and by the format
+    registry when a format's module is not installed)."""
+    return MissingDependencyError(f"{what} needs {package}: pip install 'convexrope[{extra}]'")
+
+
 def require(module: str, extra: str, what: str, package: str | None = None) -> ModuleType:
     """Import ``module``, or raise :class:`MissingDependencyError` saying that
     ``what`` (an activity: "drawing figures") needs ``package`` (default: the
@@ -156,7 +163,4 @@ def require(module: str, extra: str, what: str, package: str | None = None) -> M
     try:
         return importlib.import_module(module)
     except ImportError:
-        pkg = package or module.split(".")[0]
-        raise MissingDependencyError(
-            f"{what} needs {pkg}: pip install 'convexrope[{extra}]'"
-        ) from None
+        raise missing(what, package or module.split(".")[0], extra) from None

@@ -37,7 +37,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..errors import require
+from ..errors import missing
 from .documents import from_json, schema, to_document, to_json, validate
 from .formats import FORMATS, Format, detect, get
 from .formats._base import (
@@ -177,8 +177,8 @@ def parse(
     """
     raw = data.encode("utf-8") if isinstance(data, str) else bytes(data)
     f = _format(format) or detect(raw, name)
-    if f.module is not None:
-        require(f.module, f.extra, f"reading {f.title}")
+    if not f.available:
+        raise missing(f"reading {f.title}", f.module, f.extra)
     s = parse_scale(scale)
     records, notes = f.reader(raw, name, tolerance=tolerance)
     if not records:  # only skipped geometries (null, EMPTY): nothing to analyse is an error
@@ -284,8 +284,8 @@ def dumps(polygons, format: str, *, names=None) -> bytes:  # noqa: A002
     f = _format(format)
     if f.writer is None:  # pragma: no cover - every format writes today
         raise UnknownFormatError(f"{f.title} cannot be written")
-    if f.module is not None:
-        require(f.module, f.extra, f"writing {f.title}")
+    if not f.available:
+        raise missing(f"writing {f.title}", f.module, f.extra)
     recs = to_records(polygons, names)
     if not recs:
         raise ValueError("nothing to write: no polygon")

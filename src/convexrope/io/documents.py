@@ -50,6 +50,11 @@ Large documents are written as a stream: :func:`ropes_record` and
 items, to exactly the text of :func:`dumps` of the lists (``json.dumps``,
 any ``indent``).  The numbers of a chunk go through orjson when it is
 installed, their notation then made Python's (see :func:`_python_floats`).
+
+Why one file: this module is the one place where the documents' values are
+encoded and decoded (NaN, the infinities, the gripper, the per-vertex
+columns); the streamed writer and the records share those rules, and apart
+they would each need the other's.
 """
 
 from __future__ import annotations
