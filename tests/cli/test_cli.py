@@ -702,7 +702,7 @@ IMAGE_CORRUPTIONS = [
     ("contour polygon of 2", ("contours", 0, "polygon"), lambda p: p[:2]),
     ("contour point in 3D", ("contours", 0, "polygon_px", 0), [0.0, 0.0, 0.0]),
     ("grasp record incomplete", ("contours", 0, "grasps", 0, "pose"), None),
-    ("ropes as Ropes.to_dict", ("contours", 0, "ropes", "raw_cw_source"), None),
+    ("ropes record without raw_cw_source", ("contours", 0, "ropes", "raw_cw_source"), None),
     ("segmentation source", ("segmentation", "source"), "binary"),
     ("missing warnings", ("warnings",), None),
     ("error and analysis", ("error",), {"type": "X", "message": "y"}),
