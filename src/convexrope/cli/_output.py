@@ -186,17 +186,7 @@ def write_text(text: str) -> None:
 def write_pieces(pieces, chars: int = documents.WRITE_CHARS) -> None:
     """Write the strings ``pieces`` to standard output, joined into blocks of
     about ``chars`` characters (memory: one block, not the whole output)."""
-    buf: list[str] = []
-    size = 0
-    for piece in pieces:
-        buf.append(piece)
-        size += len(piece)
-        if size >= chars:
-            write_text("".join(buf))
-            buf.clear()
-            size = 0
-    if buf:
-        write_text("".join(buf))
+    documents.write_blocks(pieces, write_text, chars)
 
 
 def csv_text(rows) -> str:

@@ -366,12 +366,12 @@ def iter_json(doc, indent: int | None = None):
     return _iter(doc, indent, 0, _has_column(doc))
 
 
-def write_json(doc, write, indent: int | None = None, chars: int = WRITE_CHARS) -> None:
-    """Write the text of :func:`dumps` of ``doc`` by ``write(str)`` calls of
-    about ``chars`` characters each (memory: a few chunks, not the document)."""
+def write_blocks(pieces, write, chars: int = WRITE_CHARS) -> None:
+    """Join the strings ``pieces`` into blocks of about ``chars`` characters
+    and pass each to ``write(str)`` (memory: one block, not the whole text)."""
     buf: list[str] = []
     size = 0
-    for piece in iter_json(doc, indent):
+    for piece in pieces:
         buf.append(piece)
         size += len(piece)
         if size >= chars:
@@ -381,6 +381,11 @@ def write_json(doc, write, indent: int | None = None, chars: int = WRITE_CHARS) 
     if buf:
         write("".join(buf))
 
+
+def write_json(doc, write, indent: int | None = None, chars: int = WRITE_CHARS) -> None:
+    """Write the text of :func:`dumps` of ``doc`` by ``write(str)`` calls of
+    about ``chars`` characters each (memory: a few chunks, not the document)."""
+    write_blocks(iter_json(doc, indent), write, chars)
 
 
 # --------------------------------------------------------------------------
