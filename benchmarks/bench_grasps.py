@@ -63,16 +63,9 @@ def wiggly(n, rng):
 
 
 def comb(n, rng=None):
-    teeth = max(n // 4, 2)
-    w, gap, h, base = 2, 2, 6, 2
-    L = teeth * w + (teeth - 1) * gap
-    top = []
-    for k in range(teeth):
-        x0 = k * (w + gap)
-        top += [(x0, base + h), (x0 + w, base + h)]
-        if k < teeth - 1:
-            top += [(x0 + w, base), (x0 + w + gap, base)]
-    return np.array([(0, 0), (L, 0)] + top[::-1], dtype=float)
+    import polygons  # tests/support/polygons.py
+
+    return np.array(polygons.rect_comb(max(n // 4, 2)), dtype=float)
 
 
 def gear(n, rng=None):

@@ -16,7 +16,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from numba import njit
 from paths import DOCS
-from polygons import gear
+from polygons import gear, rect_comb
 
 import convexrope
 from convexrope.grasp import Contact, Grasp, Grasps, Gripper, Surfaces, codes, grasps, iter_grasps
@@ -45,17 +45,6 @@ FIG1 = [(0, 0), (2, 1), (4, 0), (4, 4), (2, 3), (0, 4)]
 PARALLELOGRAM = [(0, 0), (2, 0), (5, 2), (3, 2)]
 
 
-def rect_comb(teeth, w=2, gap=2, h=6, base=2):
-    """A bar [0, L] x [0, base] with ``teeth`` rectangular teeth of width w
-    and gaps ``gap`` rising to y = base + h.  CCW."""
-    L = teeth * w + (teeth - 1) * gap
-    top = []
-    for k in range(teeth):
-        x0 = k * (w + gap)
-        top += [(x0, base + h), (x0 + w, base + h)]
-        if k < teeth - 1:
-            top += [(x0 + w, base), (x0 + w + gap, base)]
-    return [(0, 0), (L, 0)] + top[::-1]
 
 
 

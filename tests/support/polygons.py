@@ -558,3 +558,16 @@ def gear(teeth_per_side=3, body=14, tooth=2, depth=2):
                 x, y = -y, x
             out.append((x, y))
     return out
+
+
+def rect_comb(teeth, w=2, gap=2, h=6, base=2):
+    """A bar [0, L] x [0, base] with ``teeth`` rectangular teeth of width w
+    and gaps ``gap`` rising to y = base + h.  CCW."""
+    L = teeth * w + (teeth - 1) * gap
+    top = []
+    for k in range(teeth):
+        x0 = k * (w + gap)
+        top += [(x0, base + h), (x0 + w, base + h)]
+        if k < teeth - 1:
+            top += [(x0 + w, base), (x0 + w + gap, base)]
+    return [(0, 0), (L, 0)] + top[::-1]
