@@ -60,3 +60,25 @@ def test_first_compile_says_so_once(tmp_path):
     quiet = _run(["-q", "ropes", "--example", "spiral"], env={"NUMBA_CACHE_DIR": str(
         tmp_path / "other")})
     assert b"compiling" not in quiet.stderr
+
+
+@pytest.mark.parametrize("k", [-400, -60, 0, 60, 400])
+def test_tables_stay_narrow_at_any_scale(k, monkeypatch):
+    """A part measured in 2^400 (or 2^-400) units prints a table as narrow
+    as at unit scale: huge and tiny clearances go to exponent form, and the
+    streamed text equals the table built whole."""
+    import numpy as np
+
+    import convexrope
+    from convexrope.cli import ropes as ropes_cli
+
+    P = np.array(convexrope.examples.BRACKET, dtype=float) * 2.0**k
+    r = convexrope.ropes(P)
+    for chunk in (ropes_cli.CHUNK_ROWS, 3):
+        monkeypatch.setattr(ropes_cli, "CHUNK_ROWS", chunk)
+        streamed = "".join(ropes_cli._text_pieces(r))
+        whole = ("\n".join(ropes_cli.ropes_summary(r)) + "\n\n"
+                 + ropes_cli.ropes_vertex_table(r).text() + "\n")
+        assert streamed == whole
+    widest = max(len(line) for line in streamed.splitlines())
+    assert widest <= 130, widest

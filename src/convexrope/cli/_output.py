@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import csv
 import io
+import math
 import os
 import sys
 
@@ -36,11 +37,25 @@ BIG_OUTPUT_VERTICES = 20_000
 # --------------------------------------------------------------------------
 # Numbers as text
 # --------------------------------------------------------------------------
+#: Beyond this magnitude :func:`fixed` writes a number in exponent form, so a
+#: part measured in 1e300 units still prints in a readable column.
+FIXED_MAX = 1e10
+
+
 def fixed(v, nd: int = 3) -> str:
     """``v`` with ``nd`` decimals; ``"-"`` for an absent value (None, NaN),
-    ``"inf"`` / ``"-inf"`` for the infinities."""
+    ``"inf"`` / ``"-inf"`` for the infinities.  A magnitude from
+    :data:`FIXED_MAX` up, or a nonzero one that would print as zero, is
+    written with ``nd + 1`` significant digits in exponent form instead.
+
+    >>> fixed(3.14159), fixed(-0.0), fixed(4e154), fixed(2**-300), fixed(float("nan"))
+    ('3.142', '-0.000', '4.000e+154', '4.909e-91', '-')
+    """
     if v is None or v != v:
         return "-"
+    a = abs(v)
+    if a != math.inf and (a >= FIXED_MAX or 0 < a < 0.5 * 10.0**-nd):
+        return f"{v:.{nd}e}"
     return f"{v:.{nd}f}"
 
 

@@ -14,6 +14,7 @@ from . import _common as common
 from ._options import common_options, input_options, one_output, output_options
 from ._output import (
     CHUNK_ROWS,
+    FIXED_MAX,
     RICH_MAX_ROWS,
     JsonOut,
     Table,
@@ -75,19 +76,32 @@ def _int_width(a) -> int:
     return max(len(str(int(a.min()))), len(str(int(a.max())))) if len(a) else 0
 
 
-def _fixed_width(a, nd: int, nan: str) -> int:
-    """The longest ``f"{v:.{nd}f}"`` of ``a`` (``nan`` for a NaN), from its
-    extremes: for finite numbers that length only grows with the magnitude
-    (and a minus sign, also on ``-0.0``)."""
+def _point(v: float, nd: int) -> str:
+    return f"{v:.{nd}f}"
+
+
+def _fixed_width(a, nd: int, nan: str, fmt=fixed) -> int:
+    """The longest ``fmt(v, nd)`` text (:func:`fixed` unless told) of ``a``
+    (``nan`` for a NaN), from its extremes: of each sign, the largest and the
+    smallest nonzero magnitude and the largest below :data:`FIXED_MAX` (a
+    fixed-point text grows with the magnitude, an exponent-form one with the
+    exponent's digits), zero or ``-0.0``, and the infinities."""
     a = np.asarray(a, dtype=float)
     if not len(a):
         return 0
     fin = a[np.isfinite(a)]
-    cand = [fin.min(), fin.max()] if len(fin) else []
-    if np.any((fin == 0) & np.signbit(fin)):
-        cand.append(-0.0)
-    cand += [v for v in (np.inf, -np.inf) if np.any(a == v)]
-    texts = [f"{float(v):.{nd}f}" for v in cand] + ([nan] if np.isnan(a).any() else [])
+    pos, neg = fin[fin > 0], fin[fin < 0]
+    cand = [v for v in (np.inf, -np.inf) if np.any(a == v)]
+    for part in (pos, neg):
+        mag = np.abs(part)
+        if len(part):
+            cand += [part[mag.argmin()], part[mag.argmax()]]
+        below = part[mag < FIXED_MAX]
+        if len(below):  # the longest fixed-point text, when larger ones go to exponents
+            cand.append(below[np.abs(below).argmax()])
+    if np.any(fin == 0):
+        cand.append(-0.0 if np.any((fin == 0) & np.signbit(fin)) else 0.0)
+    texts = [fmt(float(v), nd) for v in cand] + ([nan] if np.isnan(a).any() else [])
     return max(map(len, texts))
 
 
@@ -115,7 +129,7 @@ def _vertex_widths(r: Ropes, hb) -> list[int]:
         w = [0, max(len(f"{x:.4g}") for x in r.vertices[sl, 0].tolist()),
              max(len(f"{y:.4g}") for y in r.vertices[sl, 1].tolist()), max(map(len, words)),
              _int_width(r.ccw_source[sl][vis]), _int_width(r.cw_source[sl][vis]),
-             _fixed_width(a0[vis], 1, "nan"), _fixed_width(aw[vis], 1, "nan"),
+             _fixed_width(a0[vis], 1, "nan", _point), _fixed_width(aw[vis], 1, "nan", _point),
              _int_width(r.ccw_shadow.edge[sl][vis]), _fixed_width(ccl[vis], 3, "-"),
              _int_width(r.cw_shadow.edge[sl][vis]), _fixed_width(wcl[vis], 3, "-")]
         if not vis.all():
