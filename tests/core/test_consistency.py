@@ -76,3 +76,26 @@ def test_simple_rings_pass_and_agree(gen):
         assert a.hull.tolist() == b.hull.tolist()
         assert a.ccw_source.tolist() == b.ccw_source.tolist()
         assert a.cw_source.tolist() == b.cw_source.tolist()
+
+
+def test_a_crossing_inside_one_pocket_is_left_to_the_sweep():
+    """The documented limit of the certificate (docs/algorithm.md): a star
+    with one vertex pulled across a neighbouring spike still turns once and
+    looks simple at every vertex, so ``validate=False`` may answer; the
+    default sweep names the edges that meet."""
+    rng = np.random.default_rng(5)
+    for _ in range(400):
+        n = int(rng.integers(8, 60))
+        P = _star(n, rng)
+        i = int(rng.integers(n))
+        P[i] = rng.uniform(-1, 1, 2)
+        try:
+            convexrope.ropes(P)
+        except convexrope.InvalidPolygonError as exc:
+            try:
+                convexrope.ropes(P, validate=False)
+            except convexrope.InvalidPolygonError:
+                continue
+            assert "is not simple: edge" in str(exc), str(exc)
+            return
+    pytest.fail("no ring of this kind passed the certificate")

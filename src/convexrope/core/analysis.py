@@ -41,8 +41,13 @@ def ropes(vertices, *, validate: bool = True) -> Ropes:
         repeated vertices and orientation are always checked, and the result
         is certified by cheaper necessary conditions (the boundary winds
         once, the hull is the vertices' convex hull;
-        :mod:`convexrope.core.consistency`), so a ring that cannot be simple
-        raises instead of giving a meaningless answer.
+        :mod:`convexrope.core.consistency`), so a ring whose hull,
+        orientation or winding is off raises instead of giving a meaningless
+        answer.  That certificate is not a proof of simplicity: a ring that
+        crosses itself inside one pocket of its hull can pass it (about a
+        quarter of random stars with one vertex moved anywhere do) and may
+        then get a wrong visible set.  Use it only for rings known to be
+        simple.
 
     Returns
     -------

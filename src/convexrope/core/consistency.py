@@ -21,10 +21,23 @@ lexicographically smallest, vertex n a copy of vertex 0):
    every vertex lies in the closed convex polygon they span (a binary search
    over the fan from vertex 0, O(log h) exact tests per vertex).
 
-Passing them does not prove the ring simple (only the sweep does); it
-catches what makes the rope pass's output wrong on the hull and the
-orientation, which everything else is built on.  The kernels take arrays
-and never validate.
+What it catches and what it cannot (``benchmarks/certificate_coverage.py``
+measures it on damaged random stars, deciding simplicity with the sweep):
+every ring of uniform random points, every star with two neighbours
+swapped, about 96 % of stars with a run of vertices reversed and about 72 %
+of stars with one vertex moved to a random place are refused.  What passes
+is a ring that crosses itself inside one pocket of its hull with crossings
+of opposite signs (a vertex pulled across a neighbouring spike): its
+winding, its turning in every pocket and every vertex's local picture are
+those of a simple ring, and some of those rings get visible sets that
+differ from the definition.  No local test can refuse them: a
+self-overlapping ring (an immersed disc) satisfies every condition that
+looks at vertices, edges and winding one at a time; only a global
+intersection test tells it from a simple ring, and the one that runs in
+practice is the O(n log n) sweep that ``validate=True`` runs.  So
+``validate=False`` is for rings known to be simple (built by the caller,
+or already checked); for anything else keep the default.  The kernels take
+arrays and never validate.
 """
 
 from __future__ import annotations
