@@ -10,7 +10,7 @@ command line exits 0 or 1 with no traceback.
 
 CI runs a few examples of each; at length (a documented command, README)::
 
-    CONVEXROPE_FUZZ_EXAMPLES=5000 python -m pytest tests/io/test_fuzz.py -p no:xdist -q
+    CONVEXROPE_FUZZ_EXAMPLES=5000 python -m pytest tests/io/test_fuzz.py -n 0 -q
 """
 
 from __future__ import annotations

@@ -174,6 +174,15 @@ def test_svg_unknown_xml_encoding():
         _parse(data, "svg", "enc.svg")
 
 
+@pytest.mark.parametrize("enc", ["UTF-7", "UTF-16", "UTF-32"])
+def test_svg_multibyte_xml_encoding(enc):
+    """Found by the coverage-guided fuzzer (tests/io/fuzz_readers.py)."""
+    data = f'<?xml version="1.0" encoding="{enc}"?>'.encode() + SVG.format(
+        '<polygon points="0,0 4,0 4,4"/>').encode()
+    with pytest.raises(io.ParseError, match="invalid XML: .*encoding"):
+        _parse(data, "svg", "enc.svg")
+
+
 def test_dxf_with_a_damaged_layout(tmp_path):
     from paths import DATA
 

@@ -148,6 +148,9 @@ def _parse_xml(text: str, source: str) -> _Node:
     except LookupError as exc:  # the XML declaration names an unknown encoding
         raise ParseError(f"invalid XML: {exc} (expected an SVG document in UTF-8)",
                          source=source, line=1) from None
+    except ValueError as exc:  # expat: the declaration names a multi-byte encoding (UTF-7)
+        raise ParseError(f"invalid XML: {exc} (expected an SVG document in UTF-8)",
+                         source=source, line=1) from None
     except defusedxml.EntitiesForbidden as exc:
         line, col = h.where()
         if getattr(exc, "sysid", None):
