@@ -5,6 +5,9 @@ from __future__ import annotations
 import csv
 import io as _io
 import re
+import warnings
+
+import numpy as np
 
 from ...config import MAX_CSV_FIELD
 from ._base import ParseError, PolygonRecord, as_vertices, decode_text, exact_float, fmt_num
@@ -36,6 +39,12 @@ def parse_xy(text: str, name: str = "<input>"):
     >>> parse_xy("# part\\n0 0\\n4, 0\\n\\n4\\t4  # corner\\n").tolist()
     [[0.0, 0.0], [4.0, 0.0], [4.0, 4.0]]
     """
+    fast = _parse_xy_fast(text)
+    return fast if fast is not None else _parse_xy_lines(text, name)
+
+
+def _parse_xy_lines(text: str, name: str):
+    """:func:`parse_xy` line by line, naming the line and column of a fault."""
     rows: list[tuple[float, float]] = []
     for lineno, raw in enumerate(text.splitlines(), start=1):
         line = raw.split("#", 1)[0]
@@ -65,6 +74,49 @@ def parse_xy(text: str, name: str = "<input>"):
     if not rows:
         raise ParseError("no vertices found (expected one 'x y' pair per line)", source=name)
     return as_vertices(rows)
+
+
+_SEPARATORS = str.maketrans(",;", "  ")
+
+
+def _parse_xy_fast(text: str):
+    """:func:`parse_xy` for a plain ASCII file with no fault (the common
+    case) in bulk, with the same ``float`` of every field and the same
+    refusal of integers beyond float64; ``None`` when anything is off or
+    unusual, for the line-by-line reader to name the place."""
+    if "#" in text or not text.isascii():
+        return None
+    t = text.translate(_SEPARATORS)
+    b = np.frombuffer(t.encode("ascii"), dtype=np.uint8)
+    if np.any((b == 0x0B) | (b == 0x0C) | ((b >= 0x1C) & (b <= 0x1F))):
+        return None  # rare line breaks and blanks: the line-by-line reader
+    newline = (b == 0x0A) | (b == 0x0D)
+    field = ~(newline | (b == 0x20) | (b == 0x09))
+    starts = field.copy()
+    starts[1:] &= ~field[:-1]
+    first = np.flatnonzero(starts)  # where each field begins
+    before = np.searchsorted(first, np.flatnonzero(newline))  # fields before each break
+    per_line = np.diff(before, prepend=0, append=len(first))
+    if not len(first) or np.any((per_line != 0) & (per_line != 2)):
+        return None
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a field that is not a number stops the parse
+        try:
+            # numpy's text parse rounds as float() does (both correctly rounded)
+            values = np.fromstring(t, dtype=np.float64, sep=" ")
+        except (ValueError, DeprecationWarning):
+            return None
+    if len(values) != len(first):
+        return None
+    big = np.flatnonzero(np.abs(values) >= 2.0**53)
+    if len(big):
+        fields = t.split()
+        try:
+            for k in big.tolist():
+                exact_float(fields[k])  # integers beyond 2**53 may not be exact
+        except ValueError:
+            return None
+    return as_vertices(values.reshape(-1, 2))
 
 
 def read_xy_bytes(data: bytes, source: str, **_):
