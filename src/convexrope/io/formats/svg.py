@@ -148,9 +148,6 @@ def _parse_xml(text: str, source: str) -> _Node:
     except LookupError as exc:  # the XML declaration names an unknown encoding
         raise ParseError(f"invalid XML: {exc} (expected an SVG document in UTF-8)",
                          source=source, line=1) from None
-    except ValueError as exc:  # expat: the declaration names a multi-byte encoding (UTF-7)
-        raise ParseError(f"invalid XML: {exc} (expected an SVG document in UTF-8)",
-                         source=source, line=1) from None
     except defusedxml.EntitiesForbidden as exc:
         line, col = h.where()
         if getattr(exc, "sysid", None):
@@ -168,6 +165,10 @@ def _parse_xml(text: str, source: str) -> _Node:
     except defusedxml.DefusedXmlException as exc:  # pragma: no cover - other refusals
         line, col = h.where()
         raise ParseError(f"refused: {exc}", source=source, line=line, column=col) from None
+    # after defusedxml's own refusals, which are ValueErrors too
+    except ValueError as exc:  # expat: the declaration names a multi-byte encoding (UTF-7)
+        raise ParseError(f"invalid XML: {exc} (expected an SVG document in UTF-8)",
+                         source=source, line=1) from None
     if h.root is None or h.root.tag != "svg":
         raise ParseError(f"expected an <svg> root element, got "
                          f"{'<' + h.root.tag + '>' if h.root else 'nothing'}",
