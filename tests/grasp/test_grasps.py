@@ -550,10 +550,25 @@ def test_sequence_top_and_iterator():
         G[len(G)]
     # deterministic, and the same from points or from ropes
     assert [key_of(g) for g in G] == [key_of(g) for g in grasps(pts)]
+    # top=K: the first grasp of each of the first K jaw placements of the full
+    # list, each with its other approach direction (the full list's reverse)
+    firsts, seen = [], set()
+    for g in G:
+        if g.placement not in seen:
+            seen.add(g.placement)
+            firsts.append(g)
+    assert len(firsts) < len(G)
+    for g in G:
+        if g.reverse is not None:
+            assert g.reverse.placement == g.placement and g.reverse.kind == g.kind
+            assert g.reverse.approach[0] * g.approach[0] + g.reverse.approach[1] * g.approach[1] < 0
     for K in (0, 1, 7, len(G) + 5):
         T = grasps(r, top=K, chunk_size=16)
         assert T.total == len(G)
-        assert [key_of(g) for g in T] == [key_of(g) for g in G][:K]
+        assert [key_of(g) for g in T] == [key_of(g) for g in firsts][:K]
+        assert [g.placement for g in T] == list(range(min(K, len(firsts))))
+        assert [None if g.reverse is None else key_of(g.reverse) for g in T] == \
+            [None if g.reverse is None else key_of(g.reverse) for g in firsts][:K]
     it = list(iter_grasps(r, chunk_size=8))
     assert sorted(map(key_of, it), key=str) == sorted(map(key_of, G), key=str)
     assert {key_of(g) for g in grasps(r, kinds=("squeeze",))} == \

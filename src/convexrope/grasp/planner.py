@@ -16,11 +16,13 @@ from __future__ import annotations
 import math
 import numbers
 from collections.abc import Iterator
+from dataclasses import replace
 from typing import NamedTuple
 
 import numpy as np
 
 from . import _evaluate as KE
+from . import _tolerance as KT
 from . import codes as K
 from ._bundles import Candidates, GripperData, envelope_work
 from ._context import _as_ropes, _Context, _context
@@ -199,17 +201,91 @@ def _order(F: np.ndarray, IN: np.ndarray) -> np.ndarray:
     return np.lexsort((IN[:, K.I_REC1], IN[:, K.I_REC0], IN[:, K.I_KIND], -F[:, K.F_SCORE]))
 
 
-def grasps(polygon_or_ropes, gripper: Gripper = _DEFAULT_GRIPPER, *, angle_tol: float = 0.0,
-           kinds=KINDS, top: int | None = None, chunk_size: int = _DEFAULT_CHUNK) -> Grasps:
+def _check_tol(tol, polygon_or_ropes) -> float:
+    """The length tolerance: ``tol`` if given, else the part's own (a
+    :class:`~convexrope.io.PolygonRecord` or anything with a ``tol``), else 0."""
+    if tol is None:
+        tol = getattr(polygon_or_ropes, "tol", 0.0)
+    if isinstance(tol, bool) or not isinstance(tol, numbers.Real):
+        raise ValueError(f"tol must be a length >= 0 in the part's units, got {tol!r}")
+    tol = float(tol)
+    if not (math.isfinite(tol) and tol >= 0.0):
+        raise ValueError(f"tol must be a finite length >= 0 in the part's units, got {tol!r}")
+    return tol
+
+
+def _tol_gripper(gripper: Gripper, tol: float) -> Gripper:
+    """The gripper used under ``tol``: its minimum opening, or by default
+    (``min_opening = 0``) :data:`~convexrope.grasp._tolerance.MIN_OPENING_TOLS`
+    times ``tol`` (never 0 on rounded data)."""
+    if tol > 0.0 and gripper.min_opening == 0.0:
+        return replace(gripper, min_opening=KT.MIN_OPENING_TOLS * tol)
+    return gripper
+
+
+def _pair_mode(ctx: _Context, IN: np.ndarray):
+    """(mode, a, b) of the reverse candidates of rows ``IN``: the same jaw
+    placement approached from the other side (-1 where there is none)."""
+    rev = KT.reverse_record(ctx)
+    r0, r1 = IN[:, K.I_REC0], IN[:, K.I_REC1]
+    m = ctx.m
+    out = []
+    for x, y in zip(r0.tolist(), r1.tolist(), strict=True):
+        if y >= m:  # ccw surface x, vertex y - m
+            out.append(("sv", int(rev[x]), y - m))
+        elif x >= m:  # vertex x - m, cw surface y
+            out.append(("sv", int(rev[y]), x - m))
+        else:
+            a, b = int(rev[y]), int(rev[x])
+            same = a >= 0 and b >= 0 and ctx.gid[a] == ctx.gid[b]
+            out.append(("ss" if same else "tol", a, b))
+    return out
+
+
+def _evaluate_reverses(ctx, gripper, kinds, IN):
+    """The feasible reverse rows (F, IN, which input row each answers) of
+    rows ``IN``, each evaluated alone, as the enumeration evaluates it."""
+    Fs, Is, who = [], [], []
+    for k, (mode, a, b) in enumerate(_pair_mode(ctx, IN)):
+        if a < 0:
+            continue
+        F, I2 = _evaluate(ctx, gripper, kinds, mode, np.array([a], np.int64),
+                          np.array([b], np.int64))
+        if F.shape[0] and I2[0, K.I_KIND] == IN[k, K.I_KIND]:
+            Fs.append(F)
+            Is.append(I2)
+            who.append(k)
+    if not Fs:
+        return np.zeros((0, K.N_F)), np.zeros((0, K.N_I), np.int64), np.zeros(0, np.int64)
+    return np.concatenate(Fs), np.concatenate(Is), np.array(who, np.int64)
+
+
+def _first_placements(place: np.ndarray, top: int | None) -> np.ndarray:
+    """Rows of a list (best first) that open a new jaw placement, the first
+    ``top`` of them (all with ``top=None``)."""
+    _, first = np.unique(place, return_index=True)
+    first = np.sort(first)
+    return first if top is None else first[:top]
+
+
+def grasps(polygon_or_ropes, gripper: Gripper = _DEFAULT_GRIPPER, *, tol: float | None = None,
+           angle_tol: float = 0.0, kinds=KINDS, top: int | None = None,
+           chunk_size: int = _DEFAULT_CHUNK) -> Grasps:
     """All parallel-jaw grasps of a polygon, best first.
 
     Parameters
     ----------
-    polygon_or_ropes : array_like, shapely geometry or Ropes
-        Anything :func:`convexrope.ropes` accepts, or its result.
+    polygon_or_ropes : array_like, shapely geometry, PolygonRecord or Ropes
+        Anything :func:`convexrope.ropes` accepts, or its result, or a
+        record of :func:`convexrope.io.read` (its ``tol`` is the default).
     gripper : Gripper, default Gripper()
         The gripper model (see :mod:`convexrope.grasp`); lengths in the
-        polygon's units.
+        polygon's units.  With ``tol > 0`` and ``min_opening = 0`` the
+        minimum opening is 4 ``tol``.
+    tol : float, optional
+        Length tolerance of the part's coordinates, in its units (see the
+        tolerance model in :mod:`convexrope.grasp`).  Default: the record's
+        ``tol``, else 0 (exact data: the exact planner's grasps, unmerged).
     angle_tol : float, default 0
         Largest angle, in radians (below pi/4), between two surfaces that are
         still paired.  0: exactly parallel surfaces only (exact decisions).
@@ -218,9 +294,10 @@ def grasps(polygon_or_ropes, gripper: Gripper = _DEFAULT_GRIPPER, *, angle_tol: 
     kinds : sequence of {'squeeze', 'expansion'} or one of them
         Which grasp kinds to keep.
     top : int, optional
-        Keep only the ``top`` best grasps (the first ``top`` of the full
-        list, same order).  Memory stays bounded by ``top`` plus one chunk of
-        candidates; ``Grasps.total`` still counts every feasible grasp.
+        Keep only the ``top`` best distinct jaw placements: the first grasp
+        of each of the first ``top`` placements of the full list, in the
+        same order (the other approach direction is its ``reverse``).
+        ``Grasps.total`` still counts the full list.
     chunk_size : int
         Candidates evaluated per batch (memory / speed trade-off only).
 
@@ -239,45 +316,113 @@ def grasps(polygon_or_ropes, gripper: Gripper = _DEFAULT_GRIPPER, *, angle_tol: 
     --------
     >>> from convexrope.grasp import grasps
     >>> G = grasps([(0, 0), (4, 0), (4, 2), (0, 2)], top=1)
-    >>> len(G), G.total, G[0].width
-    (1, 4, 2.0)
+    >>> len(G), G.total, G[0].width, G[0].reverse.approach
+    (1, 4, 2.0, (-1.0, 0.0))
+
+    A nearly collinear run under a tolerance: the top of a U whose two arms
+    differ in height by 1e-7 is one contact with ``tol = 1e-6``:
+
+    >>> U = [(0, 0), (6, 0), (6, 5), (4, 5 + 1e-7), (4, 1), (2, 1), (2, 5), (0, 5)]
+    >>> G = grasps(U, tol=1e-6, angle_tol=1e-4, kinds="squeeze")
+    >>> [([c.vertices for c in g.contacts], g.merged) for g in G if 4.9 < g.width < 5.1]
+    [([(2, 3, 6, 7), (1, 0)], 7), ([(0, 1), (7, 6, 3, 2)], 6)]
     """
     angle_tol, kinds, top = _check_args(gripper, angle_tol, kinds, top)
+    tol = _check_tol(tol, polygon_or_ropes)
+    if hasattr(polygon_or_ropes, "tol") and hasattr(polygon_or_ropes, "vertices"):
+        polygon_or_ropes = polygon_or_ropes.vertices  # a record: its polygon
+    gripper = _tol_gripper(gripper, tol)
     r = _as_ropes(polygon_or_ropes)
     ctx = _context(r)
     chunk = max(1, int(chunk_size))
+    if tol > 0.0 or top is None:
+        F, IN, total = _all_rows(ctx, gripper, angle_tol, kinds, chunk, tol)
+        if tol > 0.0:
+            reps, merged, sets = KT.merge(ctx, F, IN, tol, angle_tol)
+            F, IN = F[reps], IN[reps]
+            rev = KT.tol_reverse(ctx, F, IN, sets, tol, angle_tol)
+            total = F.shape[0]
+        else:
+            merged, sets = None, None
+            rev = KT.exact_reverse_rows(ctx, IN)
+        place = KT.placement_ids(rev)
+        listed = np.arange(F.shape[0]) if top is None else _first_placements(place, top)
+        if top is not None:
+            place = np.full(F.shape[0], -1, np.int64)
+            place[listed] = np.arange(listed.shape[0])
+            ok = rev[listed] >= 0
+            place[rev[listed][ok]] = np.flatnonzero(ok)
+        return Grasps(ctx, gripper, F, IN, total, angle_tol, kinds, tol=tol, merged=merged,
+                      sets=sets, listed=listed, rev=rev, place=place)
+    # tol = 0 with top: the best 2 * top rows hold the first top placements
+    F, IN, total = _best_rows(ctx, gripper, angle_tol, kinds, chunk, 2 * top)
+    place = KT.placement_ids(KT.exact_reverse_rows(ctx, IN))
+    listed = _first_placements(place, top)
+    F, IN = F[listed], IN[listed]
+    k = listed.shape[0]
+    # reverses: each evaluated alone, as the enumeration evaluates it
+    kept_F, kept_I = [F], [IN]
+    RF, RI, who = _evaluate_reverses(ctx, gripper, kinds, IN)
+    rv = np.full(k, -1, np.int64)
+    if RF.shape[0]:
+        rv[who] = k + np.arange(RF.shape[0])
+        kept_F.append(RF)
+        kept_I.append(RI)
+    Fall, Iall = np.concatenate(kept_F), np.concatenate(kept_I)
+    revall = np.full(Fall.shape[0], -1, np.int64)
+    revall[:k] = rv
+    ok = rv >= 0
+    revall[rv[ok]] = np.flatnonzero(ok)
+    placeall = np.full(Fall.shape[0], -1, np.int64)
+    placeall[:k] = np.arange(k)
+    placeall[rv[ok]] = np.flatnonzero(ok)
+    return Grasps(ctx, gripper, Fall, Iall, total, angle_tol, kinds, tol=0.0,
+                  listed=np.arange(k), rev=revall, place=placeall)
+
+
+def _all_rows(ctx, gripper, angle_tol, kinds, chunk, tol):
+    """Every feasible row, best first (expansions of width <= tol dropped)."""
+    parts_F, parts_I = [], []
+    for F, IN in _feasible_chunks(ctx, gripper, angle_tol, kinds, chunk):
+        parts_F.append(F)
+        parts_I.append(IN)
+    if parts_F:
+        F, IN = np.concatenate(parts_F), np.concatenate(parts_I)
+    else:
+        F, IN = np.zeros((0, K.N_F)), np.zeros((0, K.N_I), np.int64)
+    if tol > 0.0 and gripper.min_opening <= tol:
+        keep = np.array([IN[k, K.I_KIND] != K.EXPANSION or KT.width_above(ctx, F[k], IN[k], tol)
+                         for k in range(F.shape[0])], bool)
+        F, IN = F[keep], IN[keep]
+    o = _order(F, IN)
+    return F[o], IN[o], F.shape[0]
+
+
+def _best_rows(ctx, gripper, angle_tol, kinds, chunk, keep):
+    """The ``keep`` best feasible rows, best first, and the count of all."""
     keepF = np.zeros((0, K.N_F))
     keepI = np.zeros((0, K.N_I), np.int64)
-    parts_F, parts_I = [], []
     total = 0
     for F, IN in _feasible_chunks(ctx, gripper, angle_tol, kinds, chunk):
         total += F.shape[0]
-        if top is None:
-            parts_F.append(F)
-            parts_I.append(IN)
-        elif top > 0:
-            if keepF.shape[0] == top:
-                # only rows that can enter the best `top` (ties resolved below)
-                sel = F[:, K.F_SCORE] >= keepF[-1, K.F_SCORE]
-                F, IN = F[sel], IN[sel]
-                if not F.shape[0]:
-                    continue
-            F2 = np.concatenate([keepF, F])
-            I2 = np.concatenate([keepI, IN])
-            if F2.shape[0] > 4 * top + 1024:
-                # cut to the rows scoring at least the top-th best, then sort
-                kth = np.partition(-F2[:, K.F_SCORE], top - 1)[top - 1]
-                sel = -F2[:, K.F_SCORE] <= kth
-                F2, I2 = F2[sel], I2[sel]
-            o = _order(F2, I2)[:top]
-            keepF, keepI = F2[o], I2[o]
-    if top is None:
-        if parts_F:
-            keepF = np.concatenate(parts_F)
-            keepI = np.concatenate(parts_I)
-        o = _order(keepF, keepI)
-        keepF, keepI = keepF[o], keepI[o]
-    return Grasps(ctx, gripper, keepF, keepI, total, angle_tol, kinds)
+        if keep == 0:
+            continue
+        if keepF.shape[0] == keep:
+            # only rows that can enter the best `keep` (ties resolved below)
+            sel = F[:, K.F_SCORE] >= keepF[-1, K.F_SCORE]
+            F, IN = F[sel], IN[sel]
+            if not F.shape[0]:
+                continue
+        F2 = np.concatenate([keepF, F])
+        I2 = np.concatenate([keepI, IN])
+        if F2.shape[0] > 4 * keep + 1024:
+            # cut to the rows scoring at least the keep-th best, then sort
+            kth = np.partition(-F2[:, K.F_SCORE], keep - 1)[keep - 1]
+            sel = -F2[:, K.F_SCORE] <= kth
+            F2, I2 = F2[sel], I2[sel]
+        o = _order(F2, I2)[:keep]
+        keepF, keepI = F2[o], I2[o]
+    return keepF, keepI, total
 
 
 def iter_grasps(polygon_or_ropes, gripper: Gripper = _DEFAULT_GRIPPER, *, angle_tol: float = 0.0,

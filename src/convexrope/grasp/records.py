@@ -92,6 +92,19 @@ class Grasp:
         Angle in radians between the two surfaces (0 for exactly parallel).
     score : float
         Ranking in [0, 1] (see :mod:`convexrope.grasp`).
+    merged : int
+        How many feasible grasps this one stands for, itself included: 1
+        with ``tol = 0``; more when grasps whose contacts coincide within
+        ``tol`` were merged into it (it is the most complete, then the best
+        of them).
+    placement : int
+        The jaw placement: grasps of one list with the same ``placement``
+        put the jaws on the same pair of contacts, approached from the two
+        sides (palm on either side); numbered from 0 in list order.
+    reverse : Grasp or None
+        The same jaw placement approached from the other side (its
+        ``approach`` is about the opposite of this one's), if that is
+        feasible; its own ``reverse`` is None.
     """
 
     kind: str
@@ -109,6 +122,9 @@ class Grasp:
     width_margin: float
     misalignment: float
     score: float
+    merged: int = 1
+    placement: int = 0
+    reverse: Grasp | None = None
 
     def fingertips(self, t: float | None = None) -> tuple:
         """The two fingertip points ``(tip0, tip1)`` at depth ``t`` (default:
@@ -131,7 +147,8 @@ _ARRAY_DTYPE = np.dtype([
     ("center", np.float64, (2,)), ("pose", np.float64, (4,)), ("depth", np.float64, (2,)),
     ("pose_depth", np.float64), ("overlap", np.float64), ("force_closure", np.bool_),
     ("centroid_offset", np.float64), ("width_margin", np.float64),
-    ("misalignment", np.float64), ("score", np.float64),
+    ("misalignment", np.float64), ("score", np.float64), ("merged", np.int64),
+    ("placement", np.int64),
 ])
 
 
@@ -140,48 +157,72 @@ class Grasps(Sequence):
 
     A read-only sequence of :class:`Grasp` (built on access); the order is
     deterministic: decreasing ``score``, then squeeze before expansion, then
-    by contact records.
+    by contact records.  Without ``top`` both approach directions of a jaw
+    placement are listed (each grasp's ``reverse`` is the other); with
+    ``top=K`` the K best distinct jaw placements are, each by its better
+    direction.
 
     Attributes
     ----------
     ropes : Ropes
     gripper : Gripper
+        The gripper used (with ``tol > 0`` and no minimum opening given, the
+        default one: a small multiple of ``tol``).
     surfaces : Surfaces
     total : int
-        Number of feasible grasps found; more than ``len(self)`` when
-        ``top`` cut the list.
+        Number of grasps in the full list; more than ``len(self)`` when
+        ``top`` cut it.
+    tol : float
+        The length tolerance of the part (0: exact data).
     """
 
     def __init__(self, ctx: _Context, gripper: Gripper, F: np.ndarray, IN: np.ndarray,
-                 total: int, angle_tol: float, kinds: tuple):
+                 total: int, angle_tol: float, kinds: tuple, *, tol: float = 0.0,
+                 merged=None, sets=None, listed=None, rev=None, place=None):
         self._ctx = ctx
         self.ropes = ctx.ropes
         self.gripper = gripper
-        self._F = F
+        k = F.shape[0]
+        self._F = F  # every row of the table (listed ones and their reverses)
         self._I = IN
+        self._merged = np.ones(k, np.int64) if merged is None else merged
+        self._sets = sets  # None, or (vs0, vs1) per row under tol
+        self._listed = np.arange(k) if listed is None else listed
+        self._rev = np.full(k, -1, np.int64) if rev is None else rev
+        self._place = np.arange(k) if place is None else place
         self.total = int(total)
         self.angle_tol = angle_tol
         self.kinds = kinds
+        self.tol = float(tol)
 
     @property
     def surfaces(self) -> Surfaces:
         return Surfaces(self._ctx)
 
     def __len__(self) -> int:
-        return self._F.shape[0]
+        return self._listed.shape[0]
+
+    def _grasp(self, j: int, reverse: bool = True) -> Grasp:
+        r = int(self._rev[j]) if reverse else -1
+        back = self._grasp(r, False) if r >= 0 else None
+        sets = None if self._sets is None else self._sets[j]
+        return _make_grasp(self._ctx, self._F[j], self._I[j], merged=int(self._merged[j]),
+                           placement=int(self._place[j]), reverse=back, sets=sets)
 
     def __getitem__(self, k):
         if isinstance(k, slice):
-            return Grasps(self._ctx, self.gripper, self._F[k], self._I[k], self.total,
-                          self.angle_tol, self.kinds)
+            g = Grasps.__new__(Grasps)
+            g.__dict__.update(self.__dict__)
+            g._listed = self._listed[k]
+            return g
         k = int(k)
         if not -len(self) <= k < len(self):
             raise IndexError(f"grasp {k} out of range ({len(self)} grasps)")
-        return _make_grasp(self._ctx, self._F[k], self._I[k])
+        return self._grasp(int(self._listed[k]))
 
     def __iter__(self) -> Iterator[Grasp]:
-        for k in range(len(self)):
-            yield _make_grasp(self._ctx, self._F[k], self._I[k])
+        for j in self._listed.tolist():
+            yield self._grasp(j)
 
     def __repr__(self) -> str:
         return (f"Grasps({len(self)} of {self.total} grasps, polygon of {self._ctx.n} vertices, "
@@ -189,8 +230,21 @@ class Grasps(Sequence):
 
     def to_array(self) -> np.ndarray:
         """A numpy structured array, one row per grasp (contacts summarised
-        by surface type, first and head vertex and vertex count)."""
-        return _to_array(self._ctx, self._F, self._I)
+        by surface type, first and head vertex and vertex count; under
+        ``tol`` by the contacts under ``tol``)."""
+        j = self._listed
+        a = _to_array(self._ctx, self._F[j], self._I[j])
+        a["merged"] = self._merged[j]
+        a["placement"] = self._place[j]
+        if self._sets is not None:
+            for row, jj in enumerate(j.tolist()):
+                g = self._grasp(jj, False)
+                for z, c in enumerate(g.contacts):
+                    a[row][f"c{z}_surface"] = c.surface
+                    a[row][f"c{z}_first"] = c.vertices[0]
+                    a[row][f"c{z}_head"] = c.vertices[-1]
+                    a[row][f"c{z}_count"] = len(c.vertices)
+        return a
 
 
 def _record(ctx: _Context, rec: int):
@@ -200,26 +254,41 @@ def _record(ctx: _Context, rec: int):
     return (rec - ctx.m,), "vertex"
 
 
-def _make_grasp(ctx: _Context, f: np.ndarray, i: np.ndarray) -> Grasp:
-    """The :class:`Grasp` of one feasible row (``f`` of F, ``i`` of IN)."""
+def _make_grasp(ctx: _Context, f: np.ndarray, i: np.ndarray, *, merged: int = 1,
+                placement: int = 0, reverse: Grasp | None = None, sets=None) -> Grasp:
+    """The :class:`Grasp` of one feasible row (``f`` of F, ``i`` of IN);
+    ``sets``: the contacts under tol (vertices of each finger), if any."""
+    from . import _tolerance as KT
+
     f = f + 0.0  # no negative zeros in reported values
     P = ctx.ropes.vertices
+    w = float(f[K.F_WIDTH])
+    u = (float(f[K.F_UX]), float(f[K.F_UY]))
+    h = 0.5 * w
+    cl = (float(f[K.F_CLX]), float(f[K.F_CLY]))
+    tips = ((float(f[K.F_PX]) - h * cl[0], float(f[K.F_PY]) - h * cl[1]),
+            (float(f[K.F_PX]) + h * cl[0], float(f[K.F_PY]) + h * cl[1]))
     cons = []
     for z, (rc, col) in enumerate(((i[K.I_REC0], K.F_R0), (i[K.I_REC1], K.F_R1))):
-        vs, typ = _record(ctx, int(rc))
+        if sets is None:
+            vs, typ = _record(ctx, int(rc))
+            reg = ((float(f[col]), float(f[col + 1])), (float(f[col + 2]), float(f[col + 3])))
+        else:
+            vs = sets[z]
+            typ = KT.surface_type(ctx, vs)
+            reg = KT.region(ctx, vs, tips[z], u)
         cons.append(Contact(
             vertices=vs,
             points=tuple((float(P[v, 0]), float(P[v, 1])) for v in vs),
             sense=K.SENSES[z],
             surface=typ,
-            region=((float(f[col]), float(f[col + 1])), (float(f[col + 2]), float(f[col + 3]))),
+            region=reg,
         ))
-    w = float(f[K.F_WIDTH])
     return Grasp(
         kind=K.KINDS[int(i[K.I_KIND])],
         contacts=tuple(cons),
-        approach=(float(f[K.F_UX]), float(f[K.F_UY])),
-        closing=(float(f[K.F_CLX]), float(f[K.F_CLY])),
+        approach=u,
+        closing=cl,
         width=w,
         center=(float(f[K.F_MX]), float(f[K.F_MY])),
         pose=(float(f[K.F_PX]), float(f[K.F_PY]), float(f[K.F_THETA]), w),
@@ -231,6 +300,9 @@ def _make_grasp(ctx: _Context, f: np.ndarray, i: np.ndarray) -> Grasp:
         width_margin=float(f[K.F_MARGIN]),
         misalignment=float(f[K.F_MISAL]),
         score=float(f[K.F_SCORE]),
+        merged=merged,
+        placement=placement,
+        reverse=reverse,
     )
 
 
