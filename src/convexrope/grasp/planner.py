@@ -381,7 +381,9 @@ def grasps(polygon_or_ropes, gripper: Gripper = _DEFAULT_GRIPPER, *, tol: float 
 
 
 def _all_rows(ctx, gripper, angle_tol, kinds, chunk, tol):
-    """Every feasible row, best first (expansions of width <= tol dropped)."""
+    """Every feasible row, best first.  With ``tol > 0``, expansions of width
+    <= tol are dropped, and so are grasps whose feasible tip depths span
+    ``tol`` or less (their existence is below the data's precision)."""
     parts_F, parts_I = [], []
     for F, IN in _feasible_chunks(ctx, gripper, angle_tol, kinds, chunk):
         parts_F.append(F)
@@ -390,6 +392,9 @@ def _all_rows(ctx, gripper, angle_tol, kinds, chunk, tol):
         F, IN = np.concatenate(parts_F), np.concatenate(parts_I)
     else:
         F, IN = np.zeros((0, K.N_F)), np.zeros((0, K.N_I), np.int64)
+    if tol > 0.0:
+        keep = F[:, K.F_TMAX] - F[:, K.F_TMIN] > tol
+        F, IN = F[keep], IN[keep]
     if tol > 0.0 and gripper.min_opening <= tol:
         keep = np.array([IN[k, K.I_KIND] != K.EXPANSION or KT.width_above(ctx, F[k], IN[k], tol)
                          for k in range(F.shape[0])], bool)
