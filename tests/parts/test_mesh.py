@@ -98,7 +98,7 @@ def _check_same_as_profile(res, profile, height, t=None, angle_tol=0.0, gripper=
     assert np.array_equal(r3.visible, r2.visible[vmap])
     ccw2, cw2 = (r2.cw_source, r2.ccw_source) if mirrored else (r2.ccw_source, r2.cw_source)
     vis = np.flatnonzero(r3.visible)
-    g2 = grasps(profile, gripper, angle_tol=angle_tol)
+    g2 = grasps(profile, gripper, angle_tol=angle_tol, tol=s.grasps.tol)  # under its tol
     if t is None:
         assert np.array_equal(vmap[r3.ccw_source[vis]], ccw2[vmap][vis])
         assert np.array_equal(vmap[r3.cw_source[vis]], cw2[vmap][vis])

@@ -292,6 +292,8 @@ def result_records(res, results: list, kind: str, record, polygon, lazy: bool = 
     for rec, value, err in results:
         d = documents.result_base(rec, fmt=res.format, error=err, lazy=lazy,
                                   vertices=None if value is None else polygon(value))
+        if kind == "grasps":  # the length tolerance the grasps were planned under
+            d["tol"] = documents.number(getattr(value if value is not None else rec, "tol", 0.0))
         d[kind] = None if value is None else record(value)
         out.append(d)
     return out
@@ -403,6 +405,8 @@ class JsonOut:
         source = str(self.source)
         if self.kind in documents.RESULT_KINDS:
             res = documents.result_base(name=source, source=source, error=exc)
+            if self.kind in ("grasps", "demo"):
+                res["tol"] = 0.0
             res[self.kind] = None
             click.echo(documents.dumps(documents.document(self.kind, [res], **self.extra)))
             self.printed = True

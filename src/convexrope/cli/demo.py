@@ -62,6 +62,7 @@ def demo_cmd(part_names, output, no_figure, top, as_json, indent, dpi) -> None:
                                     properties={"example": n})
                 d = documents.result_base(rec, fmt="builtin")
                 d["ropes"] = documents.ropes_record(rs[n])
+                d["tol"] = documents.number(gs[n].tol)
                 d["grasps"] = documents.grasp_records(gs[n])
                 out.append(d)
             JsonOut("demo", as_json, indent).echo(documents.document(

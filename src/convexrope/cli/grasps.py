@@ -41,7 +41,7 @@ GRASP_CSV = ["polygon", "rank", "kind", "score", "width", "center_x", "center_y"
              "approach_x", "approach_y", "closing_x", "closing_y", "theta", "depth_min",
              "depth_max", "overlap", "force_closure", "centroid_offset", "width_margin",
              "misalignment", "a_vertices", "a_surface", "a_sense", "b_vertices",
-             "b_surface", "b_sense"]
+             "b_surface", "b_sense", "merged", "placement", "tol"]
 """The columns of ``grasps --csv``, one row per grasp."""
 
 
@@ -54,16 +54,20 @@ def grasp_csv_rows(k: int, gs: Grasps):
                *map(csv_number, (g.centroid_offset, g.width_margin, g.misalignment))]
         for c in g.contacts:
             row += [" ".join(str(v) for v in c.vertices), c.surface, c.sense]
-        yield row
+        yield row + [g.merged, g.placement, csv_number(gs.tol)]
 
 
 @click.command("grasps", epilog=common.EPILOG)
 @click.argument("file", required=False)
 @input_options
 @gripper_options()
+@click.option("--tol", type=click.FloatRange(min=0), default=None,
+              help="Length tolerance of the coordinates, in the polygon's units (after "
+                   "--scale) [default: the reader's: the flattening tolerance of a polygon "
+                   "with curves, else 0].")
 @output_options("Print the grasps as JSON.", "Print the grasps as CSV.")
 @common_options
-def grasps_cmd(file, inp, grip, as_json, as_csv, indent) -> None:
+def grasps_cmd(file, inp, grip, tol, as_json, as_csv, indent) -> None:
     """Reachable parallel-jaw grasps, best first.
 
     Squeeze grasps close the jaws on the part; expansion grasps open them
@@ -79,10 +83,12 @@ def grasps_cmd(file, inp, grip, as_json, as_csv, indent) -> None:
         res = common.load(file, inp)
         search = grip.search(grip.top)
         results = common.analyse(res, lambda rec: grasps(
-            ropes(rec.vertices, validate=inp.validate), gripper, **search))
+            ropes(rec.vertices, validate=inp.validate), gripper,
+            tol=rec.tol if tol is None else tol, **search))
 
         def text(rec, gs):
-            click.echo(f"== {rec.name}: {len(gs)} grasp{'s' if len(gs) != 1 else ''} ==")
+            click.echo(f"== {rec.name}: {len(gs)} grasp{'s' if len(gs) != 1 else ''} "
+                       f"(tol {gs.tol:g}) ==")
             if len(gs):
                 grasps_table(gs).echo()
 

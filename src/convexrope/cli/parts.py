@@ -61,12 +61,13 @@ def _write_figure(draw, analysis, path: str, top: int) -> None:
     common.say(f"note: wrote {path}")
 
 
-def _grasp_lines(columns: list[str], rows) -> list[str]:
-    """The grasps of a section or contour: how many, and their table."""
+def _grasp_lines(columns: list[str], rows, tol: float) -> list[str]:
+    """The grasps of a section or contour: how many, under which length
+    tolerance, and their table."""
     t = Table(columns, align=["l"] * len(columns), gap="  ", rule="columns")
     for row in rows:
         t.add(*row)
-    return [f"{len(t.rows)} grasp(s)"] + ([t.text()] if t.rows else [])
+    return [f"{len(t.rows)} grasp(s), tol {short(tol)}"] + ([t.text()] if t.rows else [])
 
 
 # -- mesh ------------------------------------------------------------------
@@ -137,7 +138,7 @@ def mesh_table(res) -> str:
                          contact_text(b, sense=False),
                          "yes" if g.planar.force_closure else "no", short(g.score)])
         lines += _grasp_lines(["#", "kind", "width", "center", "approach", "closing",
-                               "contact A", "contact B", "FC", "score"], rows)
+                               "contact A", "contact B", "FC", "score"], rows, s.grasps.tol)
     return "\n".join(lines)
 
 
@@ -263,7 +264,7 @@ def image_table(res) -> str:
                          "yes" if g.force_closure else "no",
                          f"{math.degrees(g.misalignment):.2f}", short(g.score)])
         lines += _grasp_lines(["#", "kind", "width", "center", "approach_deg", "contact A",
-                               "contact B", "FC", "misalign_deg", "score"], rows)
+                               "contact B", "FC", "misalign_deg", "score"], rows, c.grasps.tol)
     return "\n".join(lines)
 
 

@@ -193,6 +193,7 @@ def parse(
         m = np.array([s, -s if flip_y else s])
         for r in records:
             r.vertices = as_vertices(r.vertices * m)
+            r.tol = r.tol * abs(s)
             if s != 1.0:
                 r.properties = {**r.properties, "scale": s}
             if flip_y:

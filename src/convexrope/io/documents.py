@@ -546,8 +546,10 @@ def contact_record(c) -> dict:
     }
 
 
-def grasp_record(g) -> dict:
-    """One :class:`~convexrope.Grasp` as JSON (schema ``$defs/grasp``)."""
+def grasp_record(g, reverse: bool = True) -> dict:
+    """One :class:`~convexrope.Grasp` as JSON (schema ``$defs/grasp``); its
+    ``reverse`` (the other approach direction of its jaw placement) nested,
+    with ``reverse: null`` inside."""
     return {
         "kind": g.kind,
         "contacts": [contact_record(c) for c in g.contacts],
@@ -564,6 +566,10 @@ def grasp_record(g) -> dict:
         "width_margin": number(g.width_margin),
         "misalignment": number(g.misalignment),
         "score": number(g.score),
+        "merged": int(g.merged),
+        "placement": int(g.placement),
+        "reverse": (grasp_record(g.reverse, False) if reverse and g.reverse is not None
+                    else None),
     }
 
 
@@ -612,6 +618,7 @@ def grasps_document(gs, name: str = "polygon", options: dict | None = None) -> d
     """A ``grasps`` document of one :class:`~convexrope.grasp.Grasps`."""
     r = gs.ropes
     res = result_base(name=name, vertices=r.vertices, holes=r.holes_ignored)
+    res["tol"] = number(gs.tol)
     res["grasps"] = grasp_records(gs)
     return document("grasps", [res], gripper=gripper_record(gs.gripper),
                     options=jsonable(options or {}))
@@ -702,6 +709,7 @@ def from_json(text_or_doc) -> list:
                 kw["kinds"] = tuple(opts["kinds"])
             if opts.get("top") is not None:
                 kw["top"] = int(opts["top"])
+            kw["tol"] = parse_number(res.get("tol", 0.0))
             out.append(grasps(v, gripper_from_record(doc.get("gripper", {})), **kw))
         else:
             out.append(v)

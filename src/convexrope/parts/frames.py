@@ -208,15 +208,16 @@ def _canonical_ring(p: np.ndarray) -> np.ndarray:
 
 
 def analyse_polygon(polygon, *, gripper=None, angle_tol=0.0, kinds=("squeeze", "expansion"),
-                    top=None):
+                    top=None, tol=0.0):
     """The ropes and the grasps of one planar polygon (shared by
     :mod:`convexrope.parts.mesh` and :mod:`convexrope.parts.image`).
 
     Returns
     -------
     (Ropes, Grasps)
-        ``gripper`` defaults to ``Gripper()``; ``angle_tol``, ``kinds`` and
-        ``top`` are as for :func:`convexrope.grasps`.
+        ``gripper`` defaults to ``Gripper()``; ``angle_tol``, ``kinds``,
+        ``top`` and ``tol`` (the polygon's length tolerance) are as for
+        :func:`convexrope.grasps`.
 
     Examples
     --------
@@ -230,7 +231,7 @@ def analyse_polygon(polygon, *, gripper=None, angle_tol=0.0, kinds=("squeeze", "
 
     r = ropes(polygon)
     gs = find_grasps(r, gripper if gripper is not None else Gripper(),
-                     angle_tol=angle_tol, kinds=tuple(kinds), top=top)
+                     angle_tol=angle_tol, kinds=tuple(kinds), top=top, tol=tol)
     return r, gs
 
 

@@ -74,6 +74,7 @@ __all__ = [
     "ImageWarning",
     "Piece",
     "analyse_image",
+    "contour_tol",
     "outer_contours",
     "read_image",
     "simplify",
@@ -84,6 +85,18 @@ __all__ = [
 #: contours: an edge of L pixels simplified to 1 pixel has a direction
 #: uncertain by about 2/L radians.
 DEFAULT_ANGLE_TOL = math.radians(3.0)
+
+
+def contour_tol(simplified_px: float, scale: float = 1.0) -> float:
+    """The length tolerance of a contour, in output units: a pixel (the
+    marching-squares contour is within about half a pixel of the object's
+    edge) or the Douglas-Peucker tolerance used, whichever is larger, times
+    ``scale``.
+
+    >>> contour_tol(1.0, 0.2), contour_tol(2.5)
+    (0.2, 2.5)
+    """
+    return max(1.0, float(simplified_px)) * float(scale)
 
 
 # -- analysis ------------------------------------------------------------
@@ -139,6 +152,7 @@ class ImageContour:
                 "polygon": self.polygon.tolist(),
                 "polygon_px": self.polygon_px.tolist(),
                 "tolerance_px": self.tolerance,
+                "tol": self.grasps.tol,
                 "raw_points": self.raw_points,
                 "area_px": self.area_px,
                 "holes": self.holes,
@@ -293,7 +307,7 @@ def analyse_image(
         poly = poly_px * s
         try:
             r, gs = analyse_polygon(poly, gripper=gripper, angle_tol=angle_tol,
-                                    kinds=kinds, top=top)
+                                    kinds=kinds, top=top, tol=contour_tol(used, s))
         except InvalidPolygonError as exc:  # pragma: no cover - simplify checked it
             _warn(msgs, f"{where}: cannot be analysed: {exc}; skipped")
             continue

@@ -105,6 +105,7 @@ __all__ = [
     "DEFAULT_RELATIVE_TOLERANCE",
     "Extrusion",
     "Grasp3D",
+    "MESH_TOL_ULPS",
     "MeshAnalysis",
     "MeshError",
     "PlaneFrame",
@@ -122,6 +123,7 @@ __all__ = [
     "parallel_planes",
     "plane",
     "principal_planes",
+    "section_tol",
     "trimesh_plane_segments",
 ]
 
@@ -129,6 +131,22 @@ __all__ = [
 #: section of a rotated part, or of a mesh stored in single precision (STL),
 #: has parallel faces parallel only to rounding.  0 asks for exact parallelism.
 DEFAULT_ANGLE_TOL = 1e-4
+
+#: The length tolerance of a section, in units in the last place of a
+#: float32 coordinate of the mesh's largest magnitude (meshes are stored in
+#: single precision: STL always, most binary PLY/GLB), unless the cleaning
+#: tolerance of :func:`cut` is larger.
+MESH_TOL_ULPS = 8
+
+
+def section_tol(mesh, tolerance: float | None = None) -> float:
+    """The length tolerance of the sections of ``mesh``: the larger of
+    :data:`MESH_TOL_ULPS` float32 ulps of its largest coordinate and the
+    section cleaning tolerance (vertices within it of their neighbours'
+    segment are removed, so the polygon is that close to the section)."""
+    clean = DEFAULT_RELATIVE_TOLERANCE * mesh_scale(mesh) if tolerance is None else float(tolerance)
+    big = float(np.abs(np.asarray(mesh.vertices)).max())
+    return max(clean, MESH_TOL_ULPS * big * 2.0**-23)
 
 
 # -- analysis ------------------------------------------------------------
@@ -186,6 +204,7 @@ class Section:
                 "area": self.piece.area,
                 "holes": [h.tolist() for h in self.piece.holes],
                 "extrusion": None if self.extrusion is None else self.extrusion.to_dict(),
+                "tol": self.grasps.tol,
                 "ropes": ropes_record(self.ropes),
                 "grasps": [g.to_dict() for g in self.grasps3d],
             }
@@ -333,13 +352,14 @@ def analyse_mesh(
         mode = "plane" if len(frames) == 1 else "planes"
     extrusion = extrusions[0] if extrusions else None
     sections = []
+    tol = section_tol(mesh, tolerance)
     for pi, fr in enumerate(frames):
         ext = next((e for e in extrusions if e.holds(fr, extrusion_tol)), None)
         for piece in cut(mesh, fr, tolerance=tolerance, messages=msgs):
             label = f"{fr.describe()}, piece {piece.piece}"  # for messages
             try:
-                r, gs = analyse_polygon(piece.polygon, gripper=gripper,
-                                        angle_tol=angle_tol, kinds=kinds, top=top)
+                r, gs = analyse_polygon(piece.polygon, gripper=gripper, angle_tol=angle_tol,
+                                        kinds=kinds, top=top, tol=tol)
             except InvalidPolygonError as exc:
                 _warn(msgs, f"{label}: the section polygon cannot be analysed: {exc}; skipped")
                 continue

@@ -47,6 +47,11 @@ class PolygonRecord:
     error : ParseError or None
         Set when this polygon could not be read; the other polygons of the
         file are still returned.
+    tol : float
+        Length tolerance of the coordinates, in the part's units: how far a
+        vertex may be from where the part really has it (0 for exact data;
+        the flattening tolerance for a polygon with flattened curves).  The
+        grasp planner works under it (:func:`convexrope.grasps`).
     """
 
     vertices: np.ndarray
@@ -56,6 +61,7 @@ class PolygonRecord:
     holes: int = 0
     properties: dict = field(default_factory=dict)
     error: ParseError | None = None
+    tol: float = 0.0
 
     @property
     def ok(self) -> bool:

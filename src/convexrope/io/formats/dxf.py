@@ -109,6 +109,7 @@ def _read_dxf(data: bytes, source: str, tolerance: float, notes: list):
             continue
         try:
             p = ezpath.make_path(e)
+            curved = any(c.type.name.startswith("CURVE") for c in p.commands())
             pts = flatten_path(p, fl, f"{kind} #{handle}")
         except Exception as exc:  # noqa: BLE001 - ezdxf raises many kinds
             records.append(PolygonRecord(
@@ -119,7 +120,8 @@ def _read_dxf(data: bytes, source: str, tolerance: float, notes: list):
             continue
         pts = drop_repeats(pts)
         records.append(PolygonRecord(as_vertices(pts), name=name, source=source,
-                                     index=len(records), properties=props))
+                                     index=len(records), properties=props,
+                                     tol=fl.tol if curved else 0.0))
     if not records:
         raise ParseError("no closed LWPOLYLINE or POLYLINE in the model space (expected "
                          "at least one closed polyline)", source=source)

@@ -259,6 +259,7 @@ def parse_svg(text: str, source: str = "<input>", tolerance: float = 0.01):
             return
         if node.tag in _SHAPES:
             counts["elements"] += 1
+            budget = fl.left
             try:
                 rings = _element_rings(node, m2, fl)
             except (_Fault, TooManyPoints) as exc:
@@ -287,7 +288,8 @@ def parse_svg(text: str, source: str = "<input>", tolerance: float = 0.01):
                     pr["subpath"] = part
                 records.append(PolygonRecord(as_vertices(rings[k]), name=name, source=source,
                                              index=len(records), holes=holes[k],
-                                             properties=pr))
+                                             properties=pr,
+                                             tol=fl.tol if fl.left < budget else 0.0))
                 if holes[k]:
                     notes.append(holes_note(name, holes[k]))
             return
