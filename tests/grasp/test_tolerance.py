@@ -218,3 +218,86 @@ def test_exact_within_tol_predicate_on_the_boundary():
     assert KT._exact_near(ctx, 0, 1, 0, 3, 2.0 * s1 * s2)
     assert not KT._exact_near(ctx, 0, 1, 0, 3, math.nextafter(2.0, 0) * s1 * s2)
     assert not KT._exact_near(ctx, 0, 1, 0, 3, tol * s1 * s2)
+
+
+# --------------------------------------------------------------------------
+# real data: a float32 STL, images
+# --------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("name", sorted(PARTS))
+def test_extruded_float32_stl_section_has_the_profile_grasps(name, tmp_path):
+    trimesh = pytest.importorskip("trimesh")
+    pytest.importorskip("mapbox_earcut")
+    import parts3d
+    import shapely.geometry as sg
+
+    from convexrope.parts import mesh as slicing
+
+    P = PARTS[name]
+    m = trimesh.creation.extrude_polygon(sg.Polygon(P), height=7.0)
+    m, t = parts3d.transformed(m, seed=sorted(PARTS).index(name) + 3)
+    path = tmp_path / f"{name}.stl"
+    m.export(path)  # binary STL: float32 coordinates
+    res = slicing.analyse_mesh(str(path))
+    (s,) = res.sections
+    tol = s.grasps.tol
+    assert 0 < tol < 1e-4 * _size(P)
+    G = grasps(P, tol=tol, angle_tol=slicing.DEFAULT_ANGLE_TOL)
+    # section vertex -> profile vertex, through the rigid motion
+    prof3 = (t[:3, :3] @ np.column_stack([np.asarray(P, float), np.full(len(P), 3.5)]).T).T
+    prof3 += t[:3, 3]
+    d = np.linalg.norm(s.piece.polygon_3d[:, None, :] - prof3[None, :, :], axis=2)
+    vmap = d.argmin(1)
+    assert d.min(1).max() < 10 * tol and len(set(vmap.tolist())) == len(P) == len(vmap)
+
+    def summary(gs, f):
+        return sorted((g.kind, tuple(sorted(tuple(sorted(int(f[v]) for v in c.vertices))
+                                            for c in g.contacts)), g.width,
+                       tuple(sorted(math.dist(*c.region) for c in g.contacts))) for g in gs)
+
+    a = summary(G, np.arange(len(P)))
+    b = summary(s.grasps, vmap)
+    assert len(a) == len(b)
+    for x, y in zip(a, b, strict=True):
+        assert x[:2] == y[:2]
+        assert abs(x[2] - y[2]) <= tol
+        assert np.allclose(x[3], y[3], atol=2 * tol, rtol=0)
+
+
+@pytest.mark.parametrize("image", ["coins", "camera"])
+def test_image_contours_rank_no_sub_tol_grasp_first(image):
+    data = pytest.importorskip("skimage.data")
+    from convexrope.parts.image import analyse_image
+
+    res = analyse_image(getattr(data, image)(), max_contours=6)
+    for c in res.contours:
+        tol = c.grasps.tol
+        assert tol >= 1.0
+        if len(c.grasps):
+            assert c.grasps[0].width > tol
+        for g in c.grasps:
+            assert g.width >= KT.MIN_OPENING_TOLS * tol
+            assert g.depth[1] - g.depth[0] > tol
+
+
+@pytest.mark.parametrize("name", sorted(PARTS) + ["yoke", "hook_demo", "bracket"])
+def test_top_reverse_is_the_full_lists_partner(name):
+    from convexrope.examples import DEMO_PARTS, EXAMPLES
+
+    extra = {"yoke": DEMO_PARTS["yoke"], "hook_demo": DEMO_PARTS["hook"],
+             "bracket": EXAMPLES["bracket"]}
+    P = extra[name] if name in extra else PARTS[name]
+    for gripper in (Gripper(), Gripper(max_opening=60)):
+        full = grasps(P, gripper)
+        firsts = {}
+        for g in full:
+            firsts.setdefault(g.placement, g)
+        T = grasps(P, gripper, top=len(firsts))
+        assert len(T) == len(firsts)
+        for t, f in zip(T, firsts.values(), strict=True):
+            assert _summary([t]) == _summary([f])
+            assert (t.reverse is None) == (f.reverse is None)
+            if f.reverse is not None:
+                assert _summary([t.reverse]) == _summary([f.reverse])
+                assert t.reverse.score == f.reverse.score

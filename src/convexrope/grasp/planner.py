@@ -242,12 +242,26 @@ def _pair_mode(ctx: _Context, IN: np.ndarray):
     return out
 
 
+def _sv_enumerated(ctx: _Context, s: int, v: int) -> bool:
+    """Whether the enumeration pairs surface ``s`` with a vertex contact at
+    ``v``: ``s``'s direction lies in one of ``v``'s arcs (the cyclic ranges
+    of :meth:`_Context.arc_rows`)."""
+    rows, lo, cnt, target, _ = ctx.arc_rows()
+    pos = np.flatnonzero(target == s)
+    for i in np.flatnonzero(ctx.A.vertex[rows] == v).tolist():
+        if ((pos >= lo[i]) & (pos < lo[i] + cnt[i])).any():
+            return True
+    return False
+
+
 def _evaluate_reverses(ctx, gripper, kinds, IN):
     """The feasible reverse rows (F, IN, which input row each answers) of
     rows ``IN``, each evaluated alone, as the enumeration evaluates it."""
     Fs, Is, who = [], [], []
     for k, (mode, a, b) in enumerate(_pair_mode(ctx, IN)):
-        if a < 0:
+        if a < 0 or b < 0:  # a surface with no reverse record
+            continue
+        if mode == "sv" and not _sv_enumerated(ctx, a, b):
             continue
         F, I2 = _evaluate(ctx, gripper, kinds, mode, np.array([a], np.int64),
                           np.array([b], np.int64))
