@@ -184,6 +184,21 @@ floats in the frame of the bisector of the two directions (each finger line
 represented by the mean offset of its run's end vertices): an approximation
 of a finger that complies to the small angle.
 
+Tolerance
+---------
+Rounded data (float32 meshes, image contours, flattened curves) carries a
+length tolerance ``tol`` in its units (``grasps(..., tol=)``, by default the
+record's, else 0).  With ``tol > 0`` each contact takes every vertex within
+``tol`` of its finger line (an exact predicate on the scaled coordinates) and
+at most ``tol`` deeper than the deepest feasible tip; grasps of one kind and
+side whose contacts lie within a more complete one's are merged into it
+(``Grasp.merged`` counts them); the default minimum opening is ``4 tol``; no
+expansion of width <= ``tol`` and no grasp whose tip depths span ``tol`` or
+less is kept.  Whatever ``tol``, the two approach directions of one jaw
+placement share ``Grasp.placement`` and each is the other's
+``Grasp.reverse``; ``top=K`` counts placements.  ``tol = 0`` leaves the full
+list exactly as the exact planner gives it.  See docs/grasps.md.
+
 Complexity
 ----------
 With ``m <= 2n`` surfaces, ``a <= 2n`` vertex arcs and ``k`` candidate
@@ -205,7 +220,8 @@ Public: :mod:`.gripper` (:class:`Gripper`), :mod:`.surfaces`
 (:class:`Surfaces`, step 1), :mod:`.records` (:class:`Contact`,
 :class:`Grasp`, :class:`Grasps`), :mod:`.planner` (:func:`grasps`,
 :func:`iter_grasps`, the candidates, steps 2 and 3), :mod:`.exact` (the
-Fraction fallbacks) and :mod:`.codes` (the named codes and table columns,
+Fraction fallbacks), :mod:`._tolerance` (contacts under ``tol``, merging, jaw
+placements) and :mod:`.codes` (the named codes and table columns,
 usable inside numba).  Private: :mod:`._context` (the per-polygon context),
 :mod:`._bundles` (the named bundles of arrays the kernels take) and the
 numba kernels, which take arrays and never validate: :mod:`._order` (exact
