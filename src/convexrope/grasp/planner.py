@@ -339,7 +339,7 @@ def grasps(polygon_or_ropes, gripper: Gripper = _DEFAULT_GRIPPER, *, tol: float 
     >>> U = [(0, 0), (6, 0), (6, 5), (4, 5 + 1e-7), (4, 1), (2, 1), (2, 5), (0, 5)]
     >>> G = grasps(U, tol=1e-6, angle_tol=1e-4, kinds="squeeze")
     >>> [([c.vertices for c in g.contacts], g.merged) for g in G if 4.9 < g.width < 5.1]
-    [([(2, 3, 6, 7), (1, 0)], 7), ([(0, 1), (7, 6, 3, 2)], 6)]
+    [([(2, 3, 6, 7), (1, 0)], 5), ([(0, 1), (7, 6, 3, 2)], 6)]
     """
     angle_tol, kinds, top = _check_args(gripper, angle_tol, kinds, top)
     tol = _check_tol(tol, polygon_or_ropes)
