@@ -564,7 +564,7 @@ def test_sequence_top_and_iterator():
             assert g.reverse.approach[0] * g.approach[0] + g.reverse.approach[1] * g.approach[1] < 0
     for K in (0, 1, 7, len(G) + 5):
         T = grasps(r, top=K, chunk_size=16)
-        assert T.total == len(G)
+        assert T.total is None  # pruned: the full list is not counted
         assert [key_of(g) for g in T] == [key_of(g) for g in firsts][:K]
         assert [g.placement for g in T] == list(range(min(K, len(firsts))))
         assert [None if g.reverse is None else key_of(g.reverse) for g in T] == \

@@ -140,6 +140,17 @@ class _Context:
         self.gid = gid
         self.A = ArcData(*KS.vertex_arcs(P))
         self._arc_rows = None
+        self._bounds = {}
+
+    def bounds(self, mu: float):
+        """The candidates binned by score bound for friction ``mu``
+        (:class:`convexrope.grasp._prune.Bounds`), built on first use."""
+        b = self._bounds.get(float(mu))
+        if b is None:
+            from ._prune import Bounds
+
+            b = self._bounds[float(mu)] = Bounds(self, mu)
+        return b
 
     # -- vertex contacts: for each arc, a cyclic range of sorted surfaces ----
     def arc_rows(self):

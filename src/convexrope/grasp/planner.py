@@ -310,8 +310,11 @@ def grasps(polygon_or_ropes, gripper: Gripper = _DEFAULT_GRIPPER, *, tol: float 
     top : int, optional
         Keep only the ``top`` best distinct jaw placements: the first grasp
         of each of the first ``top`` placements of the full list, in the
-        same order (the other approach direction is its ``reverse``).
-        ``Grasps.total`` still counts the full list.
+        same order (the other approach direction is its ``reverse``).  With
+        ``tol = 0`` candidates are evaluated in decreasing order of an upper
+        bound of their score, and the search stops when no candidate left
+        can enter (``Grasps.total`` is then None: the full list is not
+        counted).
     chunk_size : int
         Candidates evaluated per batch (memory / speed trade-off only).
 
@@ -330,8 +333,8 @@ def grasps(polygon_or_ropes, gripper: Gripper = _DEFAULT_GRIPPER, *, tol: float 
     --------
     >>> from convexrope.grasp import grasps
     >>> G = grasps([(0, 0), (4, 0), (4, 2), (0, 2)], top=1)
-    >>> len(G), G.total, G[0].width, G[0].reverse.approach
-    (1, 4, 2.0, (-1.0, 0.0))
+    >>> len(G), G[0].width, G[0].reverse.approach
+    (1, 2.0, (-1.0, 0.0))
 
     A nearly collinear run under a tolerance: the top of a U whose two arms
     differ in height by 1e-7 is one contact with ``tol = 1e-6``:
@@ -368,8 +371,9 @@ def grasps(polygon_or_ropes, gripper: Gripper = _DEFAULT_GRIPPER, *, tol: float 
             place[rev[listed][ok]] = np.flatnonzero(ok)
         return Grasps(ctx, gripper, F, IN, total, angle_tol, kinds, tol=tol, merged=merged,
                       sets=sets, listed=listed, rev=rev, place=place)
-    # tol = 0 with top: the best 2 * top rows hold the first top placements
-    F, IN, total = _best_rows(ctx, gripper, angle_tol, kinds, chunk, 2 * top)
+    # tol = 0 with top: evaluated in decreasing score bound, while a candidate
+    # can still enter the first top placements
+    F, IN, total = _pruned_rows(ctx, gripper, angle_tol, kinds, chunk, top)
     place = KT.placement_ids(KT.exact_reverse_rows(ctx, IN))
     listed = _first_placements(place, top)
     F, IN = F[listed], IN[listed]
@@ -417,31 +421,50 @@ def _all_rows(ctx, gripper, angle_tol, kinds, chunk, tol):
     return F[o], IN[o], F.shape[0]
 
 
-def _best_rows(ctx, gripper, angle_tol, kinds, chunk, keep):
-    """The ``keep`` best feasible rows, best first, and the count of all."""
-    keepF = np.zeros((0, K.N_F))
-    keepI = np.zeros((0, K.N_I), np.int64)
-    total = 0
-    for F, IN in _feasible_chunks(ctx, gripper, angle_tol, kinds, chunk):
-        total += F.shape[0]
-        if keep == 0:
-            continue
-        if keepF.shape[0] == keep:
-            # only rows that can enter the best `keep` (ties resolved below)
-            sel = F[:, K.F_SCORE] >= keepF[-1, K.F_SCORE]
-            F, IN = F[sel], IN[sel]
-            if not F.shape[0]:
-                continue
-        F2 = np.concatenate([keepF, F])
-        I2 = np.concatenate([keepI, IN])
-        if F2.shape[0] > 4 * keep + 1024:
-            # cut to the rows scoring at least the keep-th best, then sort
-            kth = np.partition(-F2[:, K.F_SCORE], keep - 1)[keep - 1]
-            sel = -F2[:, K.F_SCORE] <= kth
-            F2, I2 = F2[sel], I2[sel]
-        o = _order(F2, I2)[:keep]
-        keepF, keepI = F2[o], I2[o]
-    return keepF, keepI, total
+def _pruned_rows(ctx, gripper, angle_tol, kinds, chunk, top):
+    """The feasible rows, best first, that can be among the first ``top`` jaw
+    placements of the full list (a superset of their first rows), found by
+    evaluating candidates in decreasing score bound (:mod:`._prune`); the
+    count of all is not known (None)."""
+    parts_F, parts_I = [np.zeros((0, K.N_F))], [np.zeros((0, K.N_I), np.int64)]
+    if top == 0:
+        return parts_F[0], parts_I[0], None
+    if angle_tol > 0:  # nearly parallel pairs: not bounded, all evaluated
+        for mode, a, b in _candidates(ctx, angle_tol, chunk):
+            if mode == "tol":
+                F, IN = _evaluate(ctx, gripper, kinds, mode, a, b)
+                parts_F.append(F)
+                parts_I.append(IN)
+    kth = None
+
+    def kth_score():
+        F, IN = np.concatenate(parts_F), np.concatenate(parts_I)
+        o = _order(F, IN)
+        F, IN = F[o], IN[o]
+        parts_F[:], parts_I[:] = [F], [IN]
+        place = KT.placement_ids(KT.exact_reverse_rows(ctx, IN))
+        first = _first_placements(place, top)
+        if first.shape[0] < top:
+            return None
+        s = float(F[first[-1], K.F_SCORE])
+        keep = F[:, K.F_SCORE] >= s  # the others come after the top-th placement
+        parts_F[:], parts_I[:] = [F[keep]], [IN[keep]]
+        return s
+
+    kth = kth_score()
+    B = ctx.bounds(gripper.mu)
+    for klo, batches in B.rounds(max(1024, 16 * top)):
+        for mode, a, b in batches:
+            for k in range(0, a.shape[0], chunk):
+                F, IN = _evaluate(ctx, gripper, kinds, mode, a[k:k + chunk], b[k:k + chunk])
+                parts_F.append(F)
+                parts_I.append(IN)
+        kth = kth_score()
+        if kth is not None and kth > B.limit(klo):
+            break  # every candidate left scores below the top-th placement
+    F, IN = np.concatenate(parts_F), np.concatenate(parts_I)
+    o = _order(F, IN)
+    return F[o], IN[o], None
 
 
 def iter_grasps(polygon_or_ropes, gripper: Gripper = _DEFAULT_GRIPPER, *, angle_tol: float = 0.0,

@@ -169,9 +169,11 @@ class Grasps(Sequence):
         The gripper used (with ``tol > 0`` and no minimum opening given, the
         default one: a small multiple of ``tol``).
     surfaces : Surfaces
-    total : int
+    total : int or None
         Number of grasps in the full list; more than ``len(self)`` when
-        ``top`` cut it.
+        ``top`` cut it; None when ``top`` pruned the search (exact input:
+        candidates that cannot enter the best placements are not evaluated,
+        so the full list is not counted).
     tol : float
         The length tolerance of the part (0: exact data).
     """
@@ -190,7 +192,7 @@ class Grasps(Sequence):
         self._listed = np.arange(k) if listed is None else listed
         self._rev = np.full(k, -1, np.int64) if rev is None else rev
         self._place = np.arange(k) if place is None else place
-        self.total = int(total)
+        self.total = None if total is None else int(total)
         self.angle_tol = angle_tol
         self.kinds = kinds
         self.tol = float(tol)
@@ -225,7 +227,8 @@ class Grasps(Sequence):
             yield self._grasp(j)
 
     def __repr__(self) -> str:
-        return (f"Grasps({len(self)} of {self.total} grasps, polygon of {self._ctx.n} vertices, "
+        of = "?" if self.total is None else self.total
+        return (f"Grasps({len(self)} of {of} grasps, polygon of {self._ctx.n} vertices, "
                 f"{self.gripper!r})")
 
     def to_array(self) -> np.ndarray:
