@@ -19,12 +19,17 @@ Parts (all simple by construction):
   (4-fold symmetric, exact integer coordinates): collinear tips, parallel
   flanks.
 * ``fig10``    the paper's pathological comb over a faceted arc (Fig. 10).
+* ``coast``    coastline-like: random midpoint displacement from an octagon
+  (8 * 2^k vertices; kept simple: small displacements, checked with
+  shapely).  Used for ``top=10`` against the full list.
 
-Columns: n; surfaces m; grasps k (all feasible grasps, counted with
-``top=100`` so memory stays bounded); ``ropes`` time; ``grasps`` time
+Columns: n; surfaces m; grasps k (all feasible grasps, counted by streaming
+the evaluation, memory bounded); ``ropes`` time; ``grasps(top=100)`` time
 (first call on a fresh ``Ropes``: includes the per-polygon set-up:
-surfaces, sorted directions, pocket envelopes); the same call again (set-up
-cached); grasps per second of the first call.
+surfaces, sorted directions, pocket envelopes, score bounds); the same call
+again (set-up cached); the full evaluation (streamed count); grasps per
+second of the full evaluation.  ``top`` prunes: candidates are evaluated in
+decreasing score bound until none left can enter the best placements.
 """
 
 from __future__ import annotations
@@ -83,6 +88,34 @@ def fig10(n, rng=None):
     return np.array(polygons.comb(teeth, facets), dtype=float)
 
 
+def coast(n, rng):
+    import shapely
+
+    while True:
+        th = 2.0 * np.pi * np.arange(8) / 8
+        P = np.column_stack([np.cos(th), np.sin(th)])
+        while len(P) < n:
+            Q = np.roll(P, -1, axis=0)
+            d = Q - P
+            s = np.clip(rng.normal(0.0, 0.1, len(P)), -0.2, 0.2)
+            M = 0.5 * (P + Q) + s[:, None] * np.column_stack([-d[:, 1], d[:, 0]])
+            out = np.empty((2 * len(P), 2))
+            out[0::2], out[1::2] = P, M
+            P = out
+        if shapely.LinearRing(P).is_simple:
+            return P
+
+
+def count_all(r):
+    """Every feasible grasp, evaluated and counted (memory bounded)."""
+    from convexrope.grasp import KINDS
+    from convexrope.grasp._context import _context
+    from convexrope.grasp.planner import _feasible_chunks
+
+    return sum(F.shape[0] for F, _ in _feasible_chunks(_context(r), Gripper(), 0.0, KINDS,
+                                                       1 << 17))
+
+
 PARTS = {"star": star, "wiggly": wiggly, "comb": comb, "gear": gear, "fig10": fig10}
 #: quadratic: comb and gear output (k ~ n^2 / 16); fig10 pockets (the ropes
 #: themselves take O(n^2) there, Sec. VI)
@@ -126,9 +159,9 @@ def main(argv=None):
     out.append(f"{platform.python_implementation()} {platform.python_version()}, "
                f"numpy {np.__version__}, {platform.machine()}, "
                f"default Gripper(), top=100 (k counts every feasible grasp)\n")
-    out.append("| part | n | surfaces | grasps k | ropes | grasps (1st) | grasps (again) "
-               "| grasps/s |")
-    out.append("|---|---:|---:|---:|---:|---:|---:|---:|")
+    out.append("| part | n | surfaces | grasps k | ropes | top=100 (1st) | top=100 (again) "
+               "| all (streamed) | grasps/s |")
+    out.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     rows = []
     for name, f in PARTS.items():
         for n in sizes:
@@ -140,11 +173,34 @@ def main(argv=None):
             tr, r = _t(convexrope.ropes, P)
             t1, G = _t(grasps, r, top=100)
             t2, _ = _t(grasps, r, top=100)
+            t3, k = _t(count_all, r)
             m = len(convexrope.surfaces(r))
-            rate = G.total / t1 if t1 > 0 else math.inf
-            rows.append((name, len(P), m, G.total, tr, t1, t2, rate))
-            out.append(f"| {name} | {len(P)} | {m} | {G.total} | {fmt_t(tr)} | {fmt_t(t1)} "
-                       f"| {fmt_t(t2)} | {rate:,.0f} |")
+            rate = k / t3 if t3 > 0 else math.inf
+            rows.append((name, len(P), m, k, tr, t1, t2, rate))
+            out.append(f"| {name} | {len(P)} | {m} | {k} | {fmt_t(tr)} | {fmt_t(t1)} "
+                       f"| {fmt_t(t2)} | {fmt_t(t3)} | {rate:,.0f} |")
+    # top=10 against the full list on coastline-like polygons
+    out.append("\n## `grasps(top=10)` against the full list (coastline-like)\n")
+    out.append("| n | grasps k | top=10 (fresh Ropes) | top=10 (again) | all, sorted "
+               "(`grasps(r)`) | ratio | same 10 |")
+    out.append("|---:|---:|---:|---:|---:|---:|---|")
+    for n in (1_000, 8_000, 30_000):
+        if n > max_n:
+            continue
+        P = coast(n, np.random.default_rng(args.seed + n))
+        print(f"coast n={len(P)} ...", file=sys.stderr)
+        r = convexrope.ropes(P)
+        t1, T = _t(grasps, r, top=10)
+        t2, _ = _t(grasps, r, top=10)
+        t3, A = _t(grasps, convexrope.ropes(P))
+        firsts = {}
+        for g in A:
+            firsts.setdefault(g.placement, g)
+        same = ([(g.kind, [c.vertices for c in g.contacts], g.score) for g in T]
+                == [(g.kind, [c.vertices for c in g.contacts], g.score)
+                    for g in list(firsts.values())[:10]])
+        out.append(f"| {len(P)} | {len(A)} | {fmt_t(t1)} | {fmt_t(t2)} | {fmt_t(t3)} "
+                   f"| {t3 / t1:.0f}x | {'yes' if same else 'NO'} |")
     # options: all vs top vs iterator, finite finger length, angle tolerance
     n = min(10_000, max_n)
     P = star(n, np.random.default_rng(args.seed))
@@ -155,14 +211,14 @@ def main(argv=None):
     out.append("|---|---:|---:|")
     for label, call in (
         ("grasps(r)  (all, sorted)", lambda: len(grasps(r))),
-        ("grasps(r, top=100)", lambda: grasps(r, top=100).total),
+        ("grasps(r, top=100)", lambda: len(grasps(r, top=100))),
         ("sum(1 for _ in iter_grasps(r))", lambda: sum(1 for _ in iter_grasps(r))),
         ("grasps(r, Gripper(finger_length=0.5), top=100)",
-         lambda: grasps(r, Gripper(finger_length=0.5), top=100).total),
+         lambda: len(grasps(r, Gripper(finger_length=0.5), top=100))),
         ("grasps(r, Gripper(max_opening=0.3), top=100)",
-         lambda: grasps(r, Gripper(max_opening=0.3), top=100).total),
+         lambda: len(grasps(r, Gripper(max_opening=0.3), top=100))),
         ("grasps(r, angle_tol=1e-3, top=100)",
-         lambda: grasps(r, angle_tol=1e-3, top=100).total),
+         lambda: len(grasps(r, angle_tol=1e-3, top=100))),
     ):
         t, k = _t(call)
         out.append(f"| `{label}` | {k} | {fmt_t(t)} |")

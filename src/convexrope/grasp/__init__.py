@@ -211,8 +211,9 @@ one pocket of the vertex's cardioid hull (c edges): by a scan, O(c), or,
 when the vertex has more than about 2 log2(c) candidates in a batch, from a
 polar envelope of the pocket built for it in O(c log c) and queried in
 O(log c).  A finite ``finger_length`` adds an O(n) palm scan per feasible
-candidate.  ``top=K`` keeps at most K grasps plus one batch of candidates in
-memory; :func:`iter_grasps` streams them.
+candidate.  ``top=K`` evaluates candidates in decreasing order of an upper
+bound of their score (:mod:`._prune`) and stops when none left can enter the
+first K jaw placements; :func:`iter_grasps` streams every grasp.
 
 Layout
 ------
