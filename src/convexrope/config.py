@@ -13,7 +13,8 @@ from __future__ import annotations
 from numba import njit
 
 __all__ = ["jit", "PARALLEL_MIN_N", "MIN_RELATIVE_MAGNITUDE", "DEFAULT_TOLERANCE",
-           "MAX_NESTING", "FLATTEN_POINTS_PER_BYTE", "FLATTEN_MIN_POINTS", "MAX_CSV_FIELD"]
+           "MAX_NESTING", "FLATTEN_POINTS_PER_BYTE", "FLATTEN_MIN_POINTS", "MAX_CSV_FIELD",
+           "DXF_ENTITIES_PER_BYTE", "DXF_MIN_ENTITIES"]
 
 #: Polygons with at least this many vertices run the simplicity sweep and the
 #: CW pass on a second thread (the kernels release the GIL).
@@ -41,6 +42,12 @@ MAX_NESTING = 256
 #: refused with an error instead of filling the memory.
 FLATTEN_POINTS_PER_BYTE = 100
 FLATTEN_MIN_POINTS = 100_000
+
+#: DXF block references (INSERT) may expand to this many entities per byte
+#: of the file, and at least :data:`DXF_MIN_ENTITIES` in all: a "block bomb"
+#: (blocks inserting blocks, ten times a level) is refused with an error.
+DXF_ENTITIES_PER_BYTE = 1
+DXF_MIN_ENTITIES = 50_000
 
 #: Longest CSV field, in characters (Python's csv module default).
 MAX_CSV_FIELD = 131_072

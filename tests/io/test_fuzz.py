@@ -47,6 +47,40 @@ SEEDS = {
 }
 
 
+def _dxf_drawing(binary: bool) -> bytes:
+    """A part drawing as CAD programs write it: an outline of LINEs and ARCs
+    with a CIRCLE hole, a SPLINE closed by a LINE, and a block reference."""
+    import io as pyio
+    import tempfile
+
+    import ezdxf
+
+    doc = ezdxf.new("R2010")
+    msp = doc.modelspace()
+    msp.add_line((0, 0), (20, 0))
+    msp.add_arc((20, 5), 5, -90, 90)
+    msp.add_line((20, 10), (0, 10))
+    msp.add_line((0, 10), (0, 0))
+    msp.add_circle((8, 5), 2)
+    msp.add_open_spline([(40, 0), (43, 8), (47, -4), (50, 0)])
+    msp.add_line((50, 0), (40, 0))
+    blk = doc.blocks.new("TAB")
+    blk.add_lwpolyline([(0, 0, 0.5), (6, 0), (6, 3), (0, 3)], format="xyb", close=True)
+    msp.add_blockref("TAB", (60, 0), dxfattribs={"rotation": 30})
+    if not binary:
+        buf = pyio.StringIO()
+        doc.write(buf)
+        return buf.getvalue().encode()
+    with tempfile.TemporaryDirectory() as tmp:
+        doc.saveas(f"{tmp}/d.dxf", fmt="bin")
+        with open(f"{tmp}/d.dxf", "rb") as fh:
+            return fh.read()
+
+
+SEEDS["dxf-chains"] = _dxf_drawing(False)
+SEEDS["dxf-binary"] = _dxf_drawing(True)
+
+
 @st.composite
 def mutated(draw, seed: bytes) -> bytes:
     data = bytearray(seed)
@@ -103,7 +137,7 @@ def test_mutated_files_read_or_fail_clearly(fmt):
     @SETTINGS
     @given(data=mutated(SEEDS[fmt]), auto=st.booleans())
     def run(data, auto):
-        _check_read(data, None if auto else fmt)
+        _check_read(data, None if auto else fmt.split("-")[0])
 
     run()
 

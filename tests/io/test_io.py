@@ -212,7 +212,7 @@ def test_dxf_bulge_and_notes():
     coarse = io.read(DATA / "parts.dxf", tolerance=0.5)[0].vertices
     assert 4 < len(coarse) < len(square)
     np.testing.assert_array_equal(res[1].vertices, [[20, 0], [24, 0], [24, 4], [22, 1], [20, 4]])
-    assert any("open polyline" in n and "SKETCH" in n for n in res.notes)
+    assert any("open curve" in n and "SKETCH" in n for n in res.notes)
 
 
 # --------------------------------------------------------------------------
@@ -236,7 +236,8 @@ BROKEN = [
     pytest.param("xxe.svg", 2, None, None, ["external entity 'secret'", "refused"],
                  marks=needs_svg),
     pytest.param("broken.dxf", 8, None, None, ["invalid DXF", "abc"], marks=needs_dxf),
-    pytest.param("open_only.dxf", None, None, None, ["no closed LWPOLYLINE or POLYLINE"],
+    pytest.param("open_only.dxf", None, None, None, ["no closed outline", "1 LWPOLYLINE",
+                                                     "largest gap", "is 10 at"],
                  marks=needs_dxf),
 ]
 

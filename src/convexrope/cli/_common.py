@@ -192,10 +192,16 @@ def load(file, inp) -> cio.ReadResult:
         return cio.ReadResult([rec], "builtin", rec.source)
     if inp.example is not None:
         raise click.UsageError("give either FILE or --example, not both")
-    res = cio.read(file, inp.fmt, scale=s, tolerance=inp.tolerance, flip_y=inp.flip_y)
+    res = cio.read(file, inp.fmt, scale=s, tolerance=inp.tolerance, flip_y=inp.flip_y,
+                   **_reader_options(inp))
     for note in res.notes:
         say(f"note: {note}")
     return res
+
+
+def _reader_options(inp) -> dict:
+    get = getattr(inp, "reader_options", None)
+    return get() if get is not None else {}
 
 
 def _piped_stdin() -> bytes | None:
@@ -217,7 +223,7 @@ def _piped_stdin() -> bytes | None:
 def _read_piped(data: bytes, inp, s: float) -> cio.ReadResult:
     say("note: reading standard input (no FILE given; use --example for a built-in part)")
     res = cio.parse(data, inp.fmt, name="<stdin>", scale=s, tolerance=inp.tolerance,
-                    flip_y=inp.flip_y)
+                    flip_y=inp.flip_y, **_reader_options(inp))
     for note in res.notes:
         say(f"note: {note}")
     return res

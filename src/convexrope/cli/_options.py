@@ -105,6 +105,14 @@ class InputOptions:
         ``FACTOR`` or ``FROM:TO``.
     fmt : str or None
         The format forced.
+    layers : tuple of str
+        DXF layers kept (all when empty).
+    units : str or None
+        DXF: the unit to convert the drawing to.
+    gap : float or None
+        DXF: the gap tolerance of chaining (default: ``tolerance``).
+    strokes : bool
+        SVG: read stroke-only shapes as outlines without a warning.
     """
 
     no_validate: bool
@@ -113,6 +121,15 @@ class InputOptions:
     tolerance: float
     scale: str
     fmt: str | None
+    layers: tuple = ()
+    units: str | None = None
+    gap: float | None = None
+    strokes: bool = False
+
+    def reader_options(self) -> dict:
+        """The format-specific keywords of :func:`convexrope.io.read`."""
+        return {"layers": list(self.layers) or None, "units": self.units, "gap": self.gap,
+                "strokes": self.strokes}
 
     @property
     def validate(self) -> bool:
@@ -137,6 +154,17 @@ input_options = _packed("inp", InputOptions, [
     click.option("-f", "--format", "fmt", type=click.Choice(list(FORMATS),
                  case_sensitive=False), default=None,
                  help="Read FILE as this format (default: by extension, else by content)."),
+    click.option("--layer", "layers", multiple=True, metavar="NAME",
+                 help="DXF: read only entities on this layer (repeat for several)."),
+    click.option("--units", type=click.Choice(list(cio.UNITS), case_sensitive=False),
+                 default=None,
+                 help="DXF: convert from the drawing's $INSUNITS to these units."),
+    click.option("--gap", type=click.FloatRange(min=0), default=None,
+                 help="DXF: join curve ends at most this far apart, in drawing units "
+                      "[default: --tolerance]."),
+    click.option("--strokes", is_flag=True,
+                 help="SVG: read stroke-only (unfilled) shapes as outlines, without a "
+                      "warning."),
 ])
 """FILE's reading options, handed to the command as ``inp`` (:class:`InputOptions`)."""
 

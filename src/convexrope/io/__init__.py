@@ -17,7 +17,8 @@ geojson   Polygon, MultiPolygon, Feature(Collection), GeometryCollection -
 wkt       WKT / EWKT (POLYGON, MULTIPOLYGON, GEOMETRYCOLLECTION)        -
 wkb       WKB / EWKB, raw or hex, either byte order                    -
 svg       path, polygon, polyline, rect; transforms; curves flattened  ``svg``
-dxf       closed LWPOLYLINE / POLYLINE, bulges flattened               ``dxf``
+dxf       LINE, ARC, CIRCLE, ELLIPSE, SPLINE, polylines chained into   ``dxf``
+          parts with holes; blocks; binary; layers; ``$INSUNITS``
 ========  ===========================================================  ========
 
 The format is chosen by the file's extension, else recognised from the
@@ -42,6 +43,7 @@ from .documents import from_json, schema, to_document, to_json, validate
 from .formats import FORMATS, Format, detect, get
 from .formats._base import (
     DEFAULT_TOLERANCE,
+    UNITS,
     MissingDependencyError,
     ParseError,
     PolygonRecord,
@@ -59,12 +61,6 @@ __all__ = [
 
 _CLOSED_RING_FORMATS = ("geojson", "wkt", "wkb", "svg", "dxf")
 
-#: Length units accepted by :func:`parse_scale`, in millimetres.
-UNITS = {
-    "nm": 1e-6, "um": 1e-3, "mm": 1.0, "cm": 10.0, "dm": 100.0, "m": 1000.0, "km": 1e6,
-    "in": 25.4, "ft": 304.8, "yd": 914.4, "mil": 0.0254, "thou": 0.0254,
-    "pt": 25.4 / 72, "pc": 25.4 / 6, "px": 25.4 / 96,
-}
 
 
 @dataclass
@@ -145,6 +141,10 @@ def parse(
     scale: float | str = 1.0,
     tolerance: float = DEFAULT_TOLERANCE,
     flip_y: bool = False,
+    layers=None,
+    units: str | None = None,
+    gap: float | None = None,
+    strokes: bool = False,
 ) -> ReadResult:
     """Read polygons from the content of a file (bytes or text).
 
@@ -164,6 +164,18 @@ def parse(
     flip_y : bool
         Mirror y to -y (after scaling): SVG and image coordinates point y
         down, so a flip makes a plot with y up look like the drawing.
+    layers : iterable of str, optional
+        DXF: keep only the entities on these layers (GIS: read this layer).
+    units : str, optional
+        DXF: convert from the drawing's ``$INSUNITS`` to this unit (a key of
+        :data:`UNITS`), before ``scale``.
+    gap : float, optional
+        DXF: join curve ends at most this far apart (default ``tolerance``).
+    strokes : bool
+        SVG: read stroke-only (unfilled) shapes as outlines without a warning.
+
+    Each record's ``tol`` (the distance its vertices may be from the drawn
+    shape) is scaled with the coordinates.
 
     Raises
     ------
@@ -180,7 +192,8 @@ def parse(
     if not f.available:
         raise missing(f"reading {f.title}", f.module, f.extra)
     s = parse_scale(scale)
-    records, notes = f.reader(raw, name, tolerance=tolerance)
+    records, notes = f.reader(raw, name, tolerance=tolerance, layers=layers, units=units,
+                              gap=gap, strokes=strokes)
     if not records:  # only skipped geometries (null, EMPTY): nothing to analyse is an error
         why = "; ".join(n[len(name) + 2:] if n.startswith(f"{name}: ") else n for n in notes)
         raise ParseError(f"no polygon to analyse{f' ({why})' if why else ''}", source=name)
@@ -193,6 +206,7 @@ def parse(
         m = np.array([s, -s if flip_y else s])
         for r in records:
             r.vertices = as_vertices(r.vertices * m)
+            r.tol = r.tol * abs(s)
             if s != 1.0:
                 r.properties = {**r.properties, "scale": s}
             if flip_y:
@@ -208,9 +222,11 @@ def read(
     tolerance: float = DEFAULT_TOLERANCE,
     name: str | None = None,
     flip_y: bool = False,
+    **options,
 ) -> ReadResult:
     """Read polygons from a file name, ``"-"`` (standard input) or a binary
-    file object; see :func:`parse` for the options."""
+    file object; see :func:`parse` for the options (``layers``, ``units``,
+    ``gap``, ``strokes`` too)."""
     if hasattr(source, "read"):
         data = source.read()
         label = name or getattr(source, "name", "<input>")
@@ -230,7 +246,7 @@ def read(
     if isinstance(data, str):
         data = data.encode("utf-8")
     return parse(data, format, name=str(label), scale=scale, tolerance=tolerance,
-                 flip_y=flip_y)
+                 flip_y=flip_y, **options)
 
 
 def read_vertices(source, format: str | None = None, **kw) -> np.ndarray:  # noqa: A002
@@ -272,7 +288,7 @@ def to_records(polygons, names=None) -> list[PolygonRecord]:
             rec = PolygonRecord(as_vertices(v), name=f"polygon {k}", index=k)
         if names is not None:
             rec = PolygonRecord(rec.vertices, name=names[k], source=rec.source, index=k,
-                                holes=rec.holes, properties=rec.properties)
+                                holes=rec.holes, properties=rec.properties, tol=rec.tol)
         out.append(rec)
     return out
 

@@ -86,8 +86,10 @@ FORMATS: dict[str, Format] = {
                "flattened to --tolerance; parsed with defusedxml (entities refused).",
                extra="svg", module="defusedxml"),
         Format("dxf", "DXF", (".dxf",), dxf.read_dxf_bytes, dxf.write_dxf,
-               "Closed LWPOLYLINE and 2D POLYLINE entities (bulges flattened to "
-               "--tolerance), via ezdxf.", extra="dxf", module="ezdxf", binary=True),
+               "LINE, ARC, CIRCLE, ELLIPSE, SPLINE, LWPOLYLINE, POLYLINE chained into "
+               "closed outlines (--gap), nested into parts with holes; blocks expanded; "
+               "ASCII or binary; --layer, $INSUNITS (--units); via ezdxf.", extra="dxf",
+               module="ezdxf", binary=True),
     )
 }
 

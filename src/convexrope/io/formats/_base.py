@@ -17,8 +17,15 @@ from ...errors import MissingDependencyError, ParseError, UnknownFormatError
 __all__ = [
     "DEFAULT_TOLERANCE", "MissingDependencyError", "ParseError", "UnknownFormatError",
     "PolygonRecord", "as_vertices", "drop_repeats", "decode_text", "line_col", "fmt_num",
-    "holes_note", "exact_float",
+    "holes_note", "exact_float", "UNITS",
 ]
+
+#: Length units (``--scale in:mm``, ``--units``), in millimetres.
+UNITS = {
+    "nm": 1e-6, "um": 1e-3, "mm": 1.0, "cm": 10.0, "dm": 100.0, "m": 1000.0, "km": 1e6,
+    "in": 25.4, "ft": 304.8, "yd": 914.4, "mil": 0.0254, "thou": 0.0254,
+    "pt": 25.4 / 72, "pc": 25.4 / 6, "px": 25.4 / 96,
+}
 
 
 @dataclass
@@ -47,6 +54,11 @@ class PolygonRecord:
     error : ParseError or None
         Set when this polygon could not be read; the other polygons of the
         file are still returned.
+    tol : float
+        How far, in the part's units, the vertices may be from the shape the
+        file describes: the flattening tolerance when a curve was flattened,
+        the gap tolerance when gaps were closed (the larger), 0 when the file
+        gave the vertices exactly.
     """
 
     vertices: np.ndarray
@@ -56,6 +68,7 @@ class PolygonRecord:
     holes: int = 0
     properties: dict = field(default_factory=dict)
     error: ParseError | None = None
+    tol: float = 0.0  # distance from the drawn shape (part units); 0 = exact data
 
     @property
     def ok(self) -> bool:

@@ -1,0 +1,68 @@
+"""Closed loops nested into parts: an outer loop with the loops directly
+inside it as its holes (used by the DXF and SVG readers).
+
+A loop's parent is the smallest loop that contains it (its first vertex
+decided inside by the exact even-odd test of
+:func:`convexrope.core.rings.point_in_ring`); the depth counts the
+ancestors.  Loops at even depth are parts, loops at odd depth are holes of
+their parent, and an island in a hole is a part again.  Bounding boxes
+prune the containment tests; nothing recurses.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ...core.rings import point_in_ring
+
+__all__ = ["nest", "ring_area"]
+
+
+def ring_area(ring) -> float:
+    """The signed area of a closed ring (positive counter-clockwise).
+
+    >>> ring_area([(0, 0), (2, 0), (2, 1), (0, 1)])
+    2.0
+    """
+    r = np.asarray(ring, dtype=np.float64)
+    x, y = r[:, 0], r[:, 1]
+    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
+
+
+def nest(rings) -> list[tuple[int, list[int]]]:
+    """``[(outer, [holes...]), ...]``: the parts made of ``rings``, as
+    indices, the largest loop first (outer loops and holes).
+
+    >>> square = lambda x, y, s: [(x, y), (x + s, y), (x + s, y + s), (x, y + s)]
+    >>> nest([square(1, 1, 1), square(0, 0, 10), square(5, 5, 2), square(20, 0, 1)])
+    [(1, [2, 0]), (3, [])]
+    """
+    n = len(rings)
+    if n == 0:
+        return []
+    arrs = [np.asarray(r, dtype=np.float64) for r in rings]
+    area = np.array([abs(ring_area(r)) for r in arrs])
+    lo = np.array([r.min(axis=0) for r in arrs])
+    hi = np.array([r.max(axis=0) for r in arrs])
+    order = sorted(range(n), key=lambda k: (-area[k], k))
+    parent = [-1] * n
+    depth = [0] * n
+    placed: list[int] = []  # indices already processed (larger or equal area)
+    for k in order:
+        if placed:
+            cand = np.array(placed)
+            inside_box = np.all((lo[cand] <= lo[k]) & (hi[cand] >= hi[k]), axis=1)
+            best = -1
+            for j in cand[inside_box][::-1]:  # smallest area first
+                if point_in_ring(arrs[k][0], arrs[j]):
+                    best = int(j)
+                    break
+            if best >= 0:
+                parent[k] = best
+                depth[k] = depth[best] + 1
+        placed.append(k)
+    holes: dict[int, list[int]] = {}
+    for j in order:
+        if depth[j] % 2:
+            holes.setdefault(parent[j], []).append(j)
+    return [(k, holes.get(k, [])) for k in order if depth[k] % 2 == 0]
