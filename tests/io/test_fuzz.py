@@ -77,6 +77,16 @@ def _dxf_drawing(binary: bool) -> bytes:
             return fh.read()
 
 
+SEEDS["svg-shapes"] = (
+    b'<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" '
+    b'width="100mm" viewBox="0 0 100 60"><style>.o { fill: none; stroke: #000 }</style>'
+    b'<defs><polygon id="t" points="0,0 4,0 0,3"/></defs>'
+    b'<use xlink:href="#t" x="50" y="40" transform="rotate(10)"/>'
+    b'<circle cx="10" cy="10" r="6"/><ellipse cx="30" cy="10" rx="8" ry="3"/>'
+    b'<rect x="45" y="2" width="12" height="8" rx="2"/><line x1="0" y1="0" x2="9" y2="9"/>'
+    b'<polyline class="o" points="60,0 70,0 65,9"/>'
+    b'<path fill-rule="evenodd" d="M0 30 h30 v20 h-30 z M5 35 h5 v5 h-5 z '
+    b'M40 30 a10 10 0 1 0 20 0 a10 10 0 1 0 -20 0 z"/></svg>')
 SEEDS["dxf-chains"] = _dxf_drawing(False)
 SEEDS["dxf-binary"] = _dxf_drawing(True)
 

@@ -367,9 +367,11 @@ AWKWARD = [[0.1, 0.2], [1 / 3, -1e-7], [123456.789, 2**-30], [5.5e3, 1e5], [-0.0
 def _writable():
     out = []
     for name, f in FORMATS.items():
+        if f.writer is None:  # read-only formats (GIS)
+            continue
         marks = []
-        if f.module and importlib.util.find_spec(f.module) is None:
-            marks = [pytest.mark.skip(reason=f"needs {f.module}")]
+        if not f.available:
+            marks = [pytest.mark.skip(reason=f"needs {f.missing_module}")]
         out.append(pytest.param(name, marks=marks))
     return out
 

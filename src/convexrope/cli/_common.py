@@ -196,6 +196,8 @@ def load(file, inp) -> cio.ReadResult:
                    **_reader_options(inp))
     for note in res.notes:
         say(f"note: {note}")
+    for w in res.warnings:
+        say(f"warning: {w}")
     return res
 
 
@@ -226,6 +228,8 @@ def _read_piped(data: bytes, inp, s: float) -> cio.ReadResult:
                     flip_y=inp.flip_y, **_reader_options(inp))
     for note in res.notes:
         say(f"note: {note}")
+    for w in res.warnings:
+        say(f"warning: {w}")
     return res
 
 

@@ -7,19 +7,20 @@
 
 Formats (``convexrope formats`` lists them with their state here):
 
-========  ===========================================================  ========
-name      content                                                      extra
-========  ===========================================================  ========
-xy        the paper's format: one ``x y`` pair per line                -
-csv       CSV with or without header (x/y columns, optional polygon id) -
-json      list of pairs, ``{"vertices": ...}``, convexrope documents   -
-geojson   Polygon, MultiPolygon, Feature(Collection), GeometryCollection -
-wkt       WKT / EWKT (POLYGON, MULTIPOLYGON, GEOMETRYCOLLECTION)        -
-wkb       WKB / EWKB, raw or hex, either byte order                    -
-svg       path, polygon, polyline, rect; transforms; curves flattened  ``svg``
-dxf       LINE, ARC, CIRCLE, ELLIPSE, SPLINE, polylines chained into   ``dxf``
-          parts with holes; blocks; binary; layers; ``$INSUNITS``
-========  ===========================================================  ========
+==========  =========================================================  ========
+name        content                                                    extra
+==========  =========================================================  ========
+xy          the paper's format: one ``x y`` pair per line              -
+csv         CSV with or without header (x/y columns, optional id)      -
+json        list of pairs, ``{"vertices": ...}``, convexrope documents -
+geojson     Polygon, MultiPolygon, Feature(Collection), collections    -
+wkt         WKT / EWKT (POLYGON, MULTIPOLYGON, GEOMETRYCOLLECTION)      -
+wkb         WKB / EWKB, raw or hex, either byte order                  -
+svg         every shape element, use/defs, fill rules, units; curves   ``svg``
+            flattened; stroke-only shapes warned (``strokes=True``)
+dxf         LINE, ARC, CIRCLE, ELLIPSE, SPLINE, polylines chained into ``dxf``
+            parts with holes; blocks; binary; layers; ``$INSUNITS``
+==========  =========================================================  ========
 
 The format is chosen by the file's extension, else recognised from the
 content; ``format=`` forces one.  A file may hold several polygons: every
@@ -47,6 +48,7 @@ from .formats._base import (
     MissingDependencyError,
     ParseError,
     PolygonRecord,
+    ReadWarning,
     UnknownFormatError,
     as_vertices,
 )
@@ -67,15 +69,18 @@ _CLOSED_RING_FORMATS = ("geojson", "wkt", "wkb", "svg", "dxf")
 class ReadResult:
     """The polygons of one file (a sequence of :class:`PolygonRecord`).
 
-    ``format`` is the format used, ``source`` the file name and ``notes``
+    ``format`` is the format used, ``source`` the file name, ``notes``
     things worth telling that are not errors (holes ignored, open DXF
-    polylines skipped, ...).
+    curves left over, ...) and ``warnings`` signs that the file may not
+    have been read as its author meant (stroke-only SVG shapes skipped, a
+    drawing made of many tiny fragments).
     """
 
     polygons: list[PolygonRecord]
     format: str
     source: str
     notes: list[str] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
 
     def __iter__(self):
         return iter(self.polygons)
@@ -165,7 +170,7 @@ def parse(
         Mirror y to -y (after scaling): SVG and image coordinates point y
         down, so a flip makes a plot with y up look like the drawing.
     layers : iterable of str, optional
-        DXF: keep only the entities on these layers (GIS: read this layer).
+        DXF: keep only the entities on these layers.
     units : str, optional
         DXF: convert from the drawing's ``$INSUNITS`` to this unit (a key of
         :data:`UNITS`), before ``scale``.
@@ -190,7 +195,7 @@ def parse(
     raw = data.encode("utf-8") if isinstance(data, str) else bytes(data)
     f = _format(format) or detect(raw, name)
     if not f.available:
-        raise missing(f"reading {f.title}", f.module, f.extra)
+        raise missing(f"reading {f.title}", f.missing_module, f.extra)
     s = parse_scale(scale)
     records, notes = f.reader(raw, name, tolerance=tolerance, layers=layers, units=units,
                               gap=gap, strokes=strokes)
@@ -211,7 +216,9 @@ def parse(
                 r.properties = {**r.properties, "scale": s}
             if flip_y:
                 r.properties = {**r.properties, "flip_y": True}
-    return ReadResult(records, f.name, name, list(notes))
+    warns = [str(n) for n in notes if isinstance(n, ReadWarning)]
+    notes = [str(n) for n in notes if not isinstance(n, ReadWarning)]
+    return ReadResult(records, f.name, name, notes, warns)
 
 
 def read(
@@ -301,7 +308,7 @@ def dumps(polygons, format: str, *, names=None) -> bytes:  # noqa: A002
     if f.writer is None:  # pragma: no cover - every format writes today
         raise UnknownFormatError(f"{f.title} cannot be written")
     if not f.available:
-        raise missing(f"writing {f.title}", f.module, f.extra)
+        raise missing(f"writing {f.title}", f.missing_module, f.extra)
     recs = to_records(polygons, names)
     if not recs:
         raise ValueError("nothing to write: no polygon")

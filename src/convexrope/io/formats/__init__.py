@@ -36,13 +36,19 @@ class Format:
     writer: Callable | None
     description: str
     extra: str | None = None  # pip extra that provides the dependency
-    module: str | None = None  # the module the extra installs
+    module: str | tuple | None = None  # the module(s) the extra installs
     binary: bool = False
     multi: bool = True  # whether one file can hold several polygons
 
     @property
+    def missing_module(self) -> str | None:
+        """The first module of the format's extra that is not installed."""
+        mods = (self.module,) if isinstance(self.module, str) else self.module or ()
+        return next((m for m in mods if importlib.util.find_spec(m) is None), None)
+
+    @property
     def available(self) -> bool:
-        return self.module is None or importlib.util.find_spec(self.module) is not None
+        return self.missing_module is None
 
     def info(self) -> dict:
         return {
@@ -82,9 +88,11 @@ FORMATS: dict[str, Format] = {
                "Well-known binary (ISO or EWKB, either byte order) or hex WKB one per line; "
                "Polygon, MultiPolygon, GeometryCollection.", binary=True),
         Format("svg", "SVG", (".svg",), svg.read_svg_bytes, svg.write_svg,
-               "path, polygon, polyline and rect elements with transforms; curves "
-               "flattened to --tolerance; parsed with defusedxml (entities refused).",
-               extra="svg", module="defusedxml"),
+               "path, polygon, polyline, rect, circle, ellipse (via svgelements): "
+               "transforms, use/defs, units; fill rules make holes; stroke-only shapes "
+               "warned (--strokes reads them); curves flattened to --tolerance; parsed "
+               "with defusedxml first (entities refused).",
+               extra="svg", module=("defusedxml", "svgelements")),
         Format("dxf", "DXF", (".dxf",), dxf.read_dxf_bytes, dxf.write_dxf,
                "LINE, ARC, CIRCLE, ELLIPSE, SPLINE, LWPOLYLINE, POLYLINE chained into "
                "closed outlines (--gap), nested into parts with holes; blocks expanded; "

@@ -17,7 +17,7 @@ from ...errors import MissingDependencyError, ParseError, UnknownFormatError
 __all__ = [
     "DEFAULT_TOLERANCE", "MissingDependencyError", "ParseError", "UnknownFormatError",
     "PolygonRecord", "as_vertices", "drop_repeats", "decode_text", "line_col", "fmt_num",
-    "holes_note", "exact_float", "UNITS",
+    "holes_note", "exact_float", "UNITS", "ReadWarning",
 ]
 
 #: Length units (``--scale in:mm``, ``--units``), in millimetres.
@@ -26,6 +26,15 @@ UNITS = {
     "in": 25.4, "ft": 304.8, "yd": 914.4, "mil": 0.0254, "thou": 0.0254,
     "pt": 25.4 / 72, "pc": 25.4 / 6, "px": 25.4 / 96,
 }
+
+
+class ReadWarning(str):
+    """A reader's note that is a warning: the file was read, but perhaps not
+    as its author meant (stroke-only SVG shapes skipped, a drawing made of
+    fragments); :func:`convexrope.io.parse` puts these in
+    ``ReadResult.warnings``."""
+
+    __slots__ = ()
 
 
 @dataclass

@@ -15,7 +15,7 @@ import numpy as np
 
 from ...core.rings import point_in_ring
 
-__all__ = ["nest", "ring_area"]
+__all__ = ["nest", "ring_area", "tree"]
 
 
 def ring_area(ring) -> float:
@@ -29,18 +29,19 @@ def ring_area(ring) -> float:
     return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
 
 
-def nest(rings) -> list[tuple[int, list[int]]]:
-    """``[(outer, [holes...]), ...]``: the parts made of ``rings``, as
-    indices, the largest loop first (outer loops and holes).
+def tree(rings) -> tuple[list[int], list[int], list[int]]:
+    """``(order, parent, depth)`` of ``rings``: the indices by decreasing
+    area, each ring's smallest container (-1 for none) and the number of
+    rings around it.
 
     >>> square = lambda x, y, s: [(x, y), (x + s, y), (x + s, y + s), (x, y + s)]
-    >>> nest([square(1, 1, 1), square(0, 0, 10), square(5, 5, 2), square(20, 0, 1)])
-    [(1, [2, 0]), (3, [])]
+    >>> tree([square(1, 1, 1), square(0, 0, 10)])
+    ([1, 0], [1, -1], [1, 0])
     """
     n = len(rings)
-    if n == 0:
-        return []
     arrs = [np.asarray(r, dtype=np.float64) for r in rings]
+    if n == 0:
+        return [], [], []
     area = np.array([abs(ring_area(r)) for r in arrs])
     lo = np.array([r.min(axis=0) for r in arrs])
     hi = np.array([r.max(axis=0) for r in arrs])
@@ -52,15 +53,24 @@ def nest(rings) -> list[tuple[int, list[int]]]:
         if placed:
             cand = np.array(placed)
             inside_box = np.all((lo[cand] <= lo[k]) & (hi[cand] >= hi[k]), axis=1)
-            best = -1
             for j in cand[inside_box][::-1]:  # smallest area first
                 if point_in_ring(arrs[k][0], arrs[j]):
-                    best = int(j)
+                    parent[k] = int(j)
+                    depth[k] = depth[j] + 1
                     break
-            if best >= 0:
-                parent[k] = best
-                depth[k] = depth[best] + 1
         placed.append(k)
+    return order, parent, depth
+
+
+def nest(rings) -> list[tuple[int, list[int]]]:
+    """``[(outer, [holes...]), ...]``: the parts made of ``rings``, as
+    indices, the largest loop first (outer loops and holes).
+
+    >>> square = lambda x, y, s: [(x, y), (x + s, y), (x + s, y + s), (x, y + s)]
+    >>> nest([square(1, 1, 1), square(0, 0, 10), square(5, 5, 2), square(20, 0, 1)])
+    [(1, [2, 0]), (3, [])]
+    """
+    order, parent, depth = tree(rings)
     holes: dict[int, list[int]] = {}
     for j in order:
         if depth[j] % 2:
