@@ -385,3 +385,66 @@ def test_to_dict_is_a_schema_document(name, poly, shape, kw):
         assert cd["ropes"] == json.loads(_json.dumps(_json.ropes_record(c.ropes)))
         assert cd["grasps"] == json.loads(_json.dumps(_json.grasp_records(c.grasps)))
     assert [r.n for r in _json.from_json(d)] == [c.ropes.n for c in res.contours]
+
+
+# -- the alpha channel only where it separates something --------------------
+
+
+def _stray_alpha(gray):
+    """A dark part on a light, fully opaque ground, but for 3 pixels in each
+    corner whose alpha is below full (as in scikit-image's horse.png)."""
+    rgba = np.stack([gray, gray, gray, np.full_like(gray, 255)], axis=2)
+    for r, c in [(0, 0), (0, -1), (-1, 0), (-1, -1)]:
+        for dr, dc in [(0, 0), (0, 1), (1, 0)]:
+            rgba[r + (dr if r == 0 else -dr), c + (dc if c == 0 else -dc), 3] = 0
+    return rgba
+
+
+def test_stray_alpha_pixels_do_not_switch_to_the_alpha_channel(tmp_path):
+    gray = P.rasterize(SPIRAL * 10 + 6, (115, 115))
+    ref = images.analyse_image(gray).contours[0].polygon
+    rgba = _stray_alpha(gray)
+    mask, info = images.to_mask(rgba)
+    assert info["source"] == "grey" or info["source"] == "luminance"
+    assert "12 pixel(s)" in info["reason"] and "too few" in info["reason"]
+    assert np.array_equal(images.analyse_image(rgba).contours[0].polygon, ref)
+    # asked for, the alpha channel is used: the part is then the frame
+    mask, info = images.to_mask(rgba, alpha="use")
+    assert info["source"] == "alpha" and mask.sum() == mask.size - 12
+    # a real cut-out is used in auto mode, and ignored when asked
+    cut = np.zeros((*gray.shape, 4), np.uint8)
+    cut[..., :3] = 90
+    cut[..., 3] = np.where(gray < 128, 255, 0)
+    mask, info = images.to_mask(cut)
+    assert info["source"] == "alpha" and "transparent background" in info["reason"]
+    assert np.array_equal(mask, gray < 128)
+    with pytest.raises(images.ImageError, match="uniform"):
+        images.to_mask(cut, alpha="ignore")  # the colour is one grey: nothing to find
+    with pytest.raises(images.ImageError, match="no alpha channel"):
+        images.to_mask(gray, alpha="use")
+
+
+def test_object_is_always_honoured_and_reported(tmp_path):
+    from click.testing import CliRunner
+    from skimage.io import imsave
+
+    from convexrope.cli import main
+
+    gray = P.rasterize(SPIRAL * 10 + 6, (115, 115))
+    cut = np.zeros((*gray.shape, 4), np.uint8)
+    cut[..., 3] = np.where(gray < 128, 255, 0)
+    for obj, want in [("auto", gray < 128), ("light", gray < 128), ("dark", gray >= 128)]:
+        mask, info = images.to_mask(cut, object=obj)
+        assert info["object"] == ("light" if obj == "auto" else obj)
+        assert np.array_equal(mask, want)
+    path = tmp_path / "stray.png"
+    imsave(path, _stray_alpha(gray), check_contrast=False)
+    runner = CliRunner()
+    out = runner.invoke(main, ["image", str(path), "--object", "dark", "--top", "1"])
+    assert out.exit_code == 0, out.output
+    head = out.stdout.splitlines()[0]
+    assert "segmented on" in head and "object dark" in head and "too few" in head
+    out = runner.invoke(main, ["image", str(path), "--alpha", "ignore", "--json", "--top", "1"])
+    doc = json.loads(out.stdout)
+    assert doc["segmentation"]["alpha"] == "ignore" and doc["options"]["alpha"] == "ignore"
+    assert doc["segmentation"]["reason"] == "alpha ignored (--alpha ignore)"

@@ -239,7 +239,8 @@ def image_table(res) -> str:
         f"{seg['method']} threshold {short(seg['threshold'])} of full scale")
     lines = [
         f"image: {res.source}: {res.shape[1]} x {res.shape[0]} pixels, segmented on "
-        f"{seg['source']} ({thr}), object {seg['object']}",
+        f"{seg['source']} ({thr}), object {seg['object']}"
+        + (f" ({seg['reason']})" if "alpha" in seg.get("reason", "") else ""),
         f"coordinates: x = column, y = row (y down), in {res.unit}"
         + ("" if res.scale == 1 else f" ({short(res.scale)} {res.unit} per pixel)"),
     ]
@@ -275,7 +276,11 @@ def image_table(res) -> str:
 @click.option("--object", "object_side", type=click.Choice(["auto", "dark", "light"],
               case_sensitive=False), default="auto", show_default=True,
               help="Which side of the threshold is the part; auto: the side that covers "
-                   "less of the image border.")
+                   "less of the image border (on alpha: the opaque side).")
+@click.option("--alpha", "alpha", type=click.Choice(["auto", "use", "ignore"],
+              case_sensitive=False), default="auto", show_default=True,
+              help="Segment the alpha channel: auto uses it only when it cuts an object out "
+                   "of a transparent background.")
 @click.option("--tolerance", type=click.FloatRange(min=0), default=1.0, show_default=True,
               help="Contour simplification tolerance in pixels (Douglas-Peucker, kept "
                    "simple).")
@@ -289,8 +294,8 @@ def image_table(res) -> str:
               help="Analyse only the largest pieces.")
 @_part_gripper_options(3.0)
 @_part_options
-def image_cmd(part, threshold, object_side, tolerance, scale, unit, min_area, max_contours,
-              grip, as_json, indent, plot_path, plot_top) -> None:
+def image_cmd(part, threshold, object_side, alpha, tolerance, scale, unit, min_area,
+              max_contours, grip, as_json, indent, plot_path, plot_top) -> None:
     """Grasps of the silhouette(s) in an image (PNG, JPEG, TIFF).
 
     The image is thresholded (Otsu by default), the outer contour of each
@@ -311,7 +316,8 @@ def image_cmd(part, threshold, object_side, tolerance, scale, unit, min_area, ma
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", ImageWarning)
             res = images.analyse_image(
-                part, threshold=t, object=object_side.lower(), tolerance=tolerance,
+                part, threshold=t, object=object_side.lower(), alpha=alpha.lower(),
+                tolerance=tolerance,
                 scale=scale, unit=unit, min_area=min_area, max_contours=max_contours,
                 gripper=gripper, angle_tol=grip.angle_tol_rad, kinds=grip.kinds, top=grip.top)
         common.warn(res.warnings)

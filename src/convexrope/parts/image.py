@@ -11,8 +11,10 @@ TIFF, anything ``skimage.io.imread`` reads, or an array), and
    grey, whatever the bit depth).  ``object`` says which side is the part:
    ``"dark"`` (pixels below the threshold), ``"light"`` (above), or
    ``"auto"`` (the side that covers less of the image border: the
-   background is what surrounds the part).  An image whose alpha channel is
-   not constant is segmented on its alpha: the opaque part is the object;
+   background is what surrounds the part).  An alpha channel is segmented
+   (the opaque part being the object) only when it cuts an object out of a
+   transparent background, or when asked (``alpha="use"``); the channel
+   used and why are reported (``segmentation["reason"]``);
 2. extracts the outer contour of each 4-connected piece of the mask by
    marching squares (``skimage.measure.find_contours`` at level 0.5, the
    background taken as 8-connected), its holes filled (and counted);
@@ -219,6 +221,7 @@ def analyse_image(
     *,
     threshold=None,
     object: str = "auto",
+    alpha: str = "auto",
     tolerance: float = DEFAULT_TOLERANCE,
     scale: float | None = None,
     unit: str | None = None,
@@ -235,7 +238,7 @@ def analyse_image(
     ----------
     source : path or array
         An image file, or pixels (2D grey, 3D colour, or a boolean mask).
-    threshold, object
+    threshold, object, alpha
         See :func:`to_mask`.
     tolerance : float
         Douglas-Peucker tolerance in pixels (:func:`simplify`).
@@ -268,7 +271,7 @@ def analyse_image(
     if not (math.isfinite(s) and s > 0):
         raise ValueError(f"scale must be a positive number, got {scale}")
     unit = unit or ("px" if scale is None else "units")
-    mask, seg = to_mask(img, threshold=threshold, object=object)
+    mask, seg = to_mask(img, threshold=threshold, object=object, alpha=alpha)
     msgs: list[str] = []
     notes: list[str] = []
     blobs = outer_contours(mask, min_area=min_area, messages=notes)
@@ -307,6 +310,7 @@ def analyse_image(
     opts = {
         "threshold": seg["threshold"],
         "object": seg["object"],
+        "alpha": alpha,
         "tolerance_px": float(tolerance),
         "min_area_px": int(min_area),
         "angle_tol": float(angle_tol),

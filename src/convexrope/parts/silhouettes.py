@@ -74,31 +74,74 @@ def _full_scale(img: np.ndarray) -> float:
     return 1.0
 
 
-def _gray(img: np.ndarray) -> tuple[np.ndarray, str]:
-    """Grey levels in [0, 1] (float) and what they were taken from."""
+#: The alpha channel separates an object (``alpha="auto"``) when at least
+#: this share of the pixels is transparent (alpha below half) and as much is
+#: opaque, and the transparent pixels cover most of the border.
+ALPHA_MIN_SHARE = 0.01
+
+
+def _alpha_separates(alpha: np.ndarray) -> tuple[bool, str]:
+    """Whether a varying alpha channel cuts an object out of a transparent
+    background, and why (or why not)."""
+    opaque = alpha >= 0.5
+    n = alpha.size
+    clear = n - int(opaque.sum())
+    share = clear / n
+    border = 1.0 - float(_border(opaque).mean())
+    if share < ALPHA_MIN_SHARE:
+        return False, (f"alpha varies but only {clear} pixel(s) ({share:.2%}) are transparent: "
+                       "too few to be a background")
+    if 1.0 - share < ALPHA_MIN_SHARE:
+        return False, f"alpha varies but {share:.2%} of the pixels are transparent"
+    if border < 0.5:
+        return False, (f"the transparent pixels ({share:.0%}) cover only {border:.0%} of the "
+                       "border: they do not surround an object")
+    return True, (f"{share:.0%} of the pixels are transparent and they cover {border:.0%} of the "
+                  "border: an object cut out on a transparent background")
+
+
+def _gray(img: np.ndarray, alpha: str = "auto") -> tuple[np.ndarray, str, str]:
+    """Grey levels in [0, 1] (float), what they were taken from, and why."""
     img = np.asarray(img)
     if img.ndim == 3 and img.shape[2] == 1:
         img = img[:, :, 0]
     fs = _full_scale(img)
     a = img.astype(np.float64) / fs
     if a.ndim == 2:
-        return a, "grey"
+        if alpha == "use":
+            raise ImageError("--alpha use: the image has no alpha channel")
+        return a, "grey", "a grey image"
     ch = a.shape[2]
+    why = "no alpha channel"
     if ch in (2, 4):
-        alpha = a[:, :, -1]
-        if alpha.min() != alpha.max():
-            return alpha, "alpha"
+        al = a[:, :, -1]
+        if alpha == "use":
+            if al.min() == al.max():
+                raise ImageError(f"--alpha use: the alpha channel is constant "
+                                 f"({al.min():.4g} of full scale): it separates nothing")
+            return al, "alpha", "alpha asked for (--alpha use)"
+        if alpha == "ignore":
+            why = "alpha ignored (--alpha ignore)"
+        elif al.min() == al.max():
+            why = "alpha is constant"
+        else:
+            ok, why = _alpha_separates(al)
+            if ok:
+                return al, "alpha", why
         a = a[:, :, :-1]
+    elif alpha == "use":
+        raise ImageError("--alpha use: the image has no alpha channel")
     if a.shape[2] == 1:
-        return a[:, :, 0], "grey"
-    return a @ np.array([0.2125, 0.7154, 0.0721]), "luminance"
+        return a[:, :, 0], "grey", why
+    return a @ np.array([0.2125, 0.7154, 0.0721]), "luminance", why
 
 
 def _border(a: np.ndarray) -> np.ndarray:
     return np.concatenate([a[0], a[-1], a[1:-1, 0], a[1:-1, -1]])
 
 
-def to_mask(image, *, threshold=None, object: str = "auto") -> tuple[np.ndarray, dict]:
+def to_mask(image, *, threshold=None, object: str = "auto",
+            alpha: str = "auto") -> tuple[np.ndarray, dict]:
     """Segment ``image`` (array) into a boolean object mask.
 
     Parameters
@@ -107,31 +150,39 @@ def to_mask(image, *, threshold=None, object: str = "auto") -> tuple[np.ndarray,
         ``None``/``"otsu"``: Otsu's threshold (for an image with more than
         two grey levels); a float is a fraction of full scale.
     object : "auto", "dark" or "light"
-        Which side of the threshold is the part (see the module notes).
+        Which side of the threshold is the part (see the module notes); on
+        the alpha channel, light is opaque and auto means opaque.  Always
+        honoured.
+    alpha : "auto", "use" or "ignore"
+        Whether an alpha channel is segmented: ``"auto"`` uses it only when
+        it cuts an object out of a transparent background (at least
+        :data:`ALPHA_MIN_SHARE` of the pixels transparent, as many opaque,
+        and the transparent ones covering most of the border), else the
+        colours are.
 
     Returns
     -------
     (mask, info)
-        ``info``: ``source`` (grey, luminance, alpha, binary), ``threshold``
-        (fraction of full scale, None for a binary image), ``method``
-        (``binary``, ``otsu``, ``fixed``) and ``object`` (dark or light).
+        ``info``: ``source`` (grey, luminance, alpha), ``reason`` (why that
+        channel, in words), ``alpha`` (the mode), ``threshold`` (fraction of
+        full scale, None for a binary image), ``method`` (``binary``,
+        ``otsu``, ``fixed``) and ``object`` (dark or light).
     """
     _skimage()
     from skimage.filters import threshold_otsu
 
     if object not in ("auto", "dark", "light"):
         raise ValueError(f"object must be 'auto', 'dark' or 'light', got {object!r}")
+    if alpha not in ("auto", "use", "ignore"):
+        raise ValueError(f"alpha must be 'auto', 'use' or 'ignore', got {alpha!r}")
     img = np.asarray(image)
     if img.ndim not in (2, 3) or min(img.shape[:2]) < 1:
         raise ImageError(f"expected a 2D grey or colour image, got shape {img.shape}")
-    g, src = _gray(img)
+    g, src, reason = _gray(img, alpha)
     if not np.all(np.isfinite(g)):
         raise ImageError("the image has non-finite pixel values")
     levels = np.unique(g)
-    if src == "alpha":
-        side = "light"
-    else:
-        side = object
+    side = "light" if src == "alpha" and object == "auto" else object
     if isinstance(threshold, str):
         if threshold.lower() != "otsu":
             raise ValueError(f"threshold must be 'otsu' or a number in [0, 1], got {threshold!r}")
@@ -157,8 +208,8 @@ def to_mask(image, *, threshold=None, object: str = "auto") -> tuple[np.ndarray,
         # the background covers more of the border
         side = "dark" if _border(light).mean() > 0.5 else "light"
     mask = light if side == "light" else ~light
-    info = {"source": src, "method": method, "threshold": None if method == "binary" else t,
-            "object": side}
+    info = {"source": src, "reason": reason, "alpha": alpha, "method": method,
+            "threshold": None if method == "binary" else t, "object": side}
     if not mask.any():
         raise ImageError(
             f"no object pixels: nothing is {side}er than the threshold {t:.4g} "
