@@ -241,7 +241,10 @@ def test_plate_with_punched_slot_notes_the_hole():
     Gripper, _ = _grasps_api()
     res = slicing.analyse_mesh(P.plate_with_slot(), gripper=Gripper(max_opening=100))
     assert res.mode == "auto-extrusion"
-    (s,) = res.sections
+    # the outline section, then (a 3-thick plate is thin) cuts across the thickness
+    s, *across = res.sections
+    assert s.plane_index == 0 and across and all(a.plane_index > 0 for a in across)
+    assert all(min(np.ptp(a.polygon, axis=0)) == pytest.approx(3.0) for a in across)
     assert s.polygon.tolist() == [[0, 0], [50, 0], [50, 30], [0, 30]]
     assert len(s.piece.holes) == 1
     assert sorted(map(tuple, s.piece.holes[0].tolist())) == sorted(P.SLOT)
@@ -645,3 +648,40 @@ def test_parts_never_import_plotting():
             "if m.startswith(('convexrope.plotting', 'matplotlib'))])")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
+
+
+def test_auto_mode_also_cuts_a_thin_plate_across_its_thickness():
+    """A 60 x 40 plate 3.175 thick: the outline's grasps all need an opening
+    of 40 or more; squeezing across the thickness needs 3.175."""
+    from convexrope.grasp import Gripper
+
+    plate = P.extruded([(0, 0), (60, 0), (60, 40), (0, 40)], 3.175)
+    planes, ext = slicing.auto_planes(plate)
+    assert ext is not None and len(planes) == 3
+    assert all("across the thickness" in p.label for p in planes[1:])
+    res = slicing.analyse_mesh(plate, gripper=Gripper(max_opening=30.0))
+    widths = [g.width for s in res.sections for g in s.grasps]
+    assert widths and min(widths) == pytest.approx(3.175, abs=1e-9)
+    # a thick block keeps the one outline section
+    planes, _ = slicing.auto_planes(P.extruded([(0, 0), (60, 0), (60, 40), (0, 40)], 8.0))
+    assert len(planes) == 1
+
+
+def test_wrong_kind_of_input_points_to_the_right_command(tmp_path):
+    from paths import DATA
+
+    with pytest.raises(convexrope.errors.MeshError, match=r"2D outlines.*convexrope grasps"):
+        slicing.load_mesh(DATA / "parts.dxf")
+    with pytest.raises(convexrope.errors.MeshError, match=r"an image.*convexrope image"):
+        slicing.load_mesh(EXAMPLES / "bracket.png")
+    r = _run([str(DATA / "parts.dxf")])
+    assert r.exit_code != 0 and "convexrope grasps" in r.output
+
+
+def test_step_goes_through_cascadio(tmp_path):
+    pytest.importorskip("cascadio")
+    bad = tmp_path / "part.step"
+    bad.write_text("ISO-10303-21;\nHEADER;\nENDSEC;\nDATA;\nENDSEC;\nEND-ISO-10303-21;\n")
+    with pytest.raises((convexrope.errors.MeshError, convexrope.ConvexRopeError)) as info:
+        slicing.load_mesh(bad)
+    assert "pip install" not in str(info.value)  # the reader is there; the file is empty

@@ -38,8 +38,15 @@ def load_mesh(source, *, file_type: str | None = None):
             if file_type is None and "." not in os.path.basename(path):
                 raise MeshError(
                     f"{path}: cannot tell the mesh format without a file extension "
-                    "(.stl, .obj, .ply, .off, .glb, .gltf, .3mf, ...)"
+                    "(.stl, .obj, .ply, .off, .glb, .gltf, .3mf, .step, ...)"
                 )
+            _refuse_wrong_kind(path)
+        ext = file_type or ""
+        if not ext and isinstance(source, (str, os.PathLike)):
+            ext = os.path.splitext(os.fspath(source))[1]
+        if ext.lower().lstrip(".") in _CAD:
+            ext = ext.lower().lstrip(".")
+            require("cascadio", "step", f"reading {ext.upper()} files (OpenCASCADE)")
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
@@ -61,6 +68,25 @@ def load_mesh(source, *, file_type: str | None = None):
     if not np.all(np.isfinite(mesh.vertices)):
         raise MeshError(f"{name}: the mesh has non-finite vertex coordinates")
     return mesh
+
+
+#: CAD exchange formats trimesh reads through cascadio (extra ``[step]``).
+_CAD = ("step", "stp", "iges", "igs")
+_IMAGES = (".png", ".jpg", ".jpeg", ".tif", ".tiff", ".bmp", ".gif", ".webp")
+
+
+def _refuse_wrong_kind(path: str) -> None:
+    """A 2D drawing or an image given where a mesh is expected: say which
+    command reads it."""
+    from ..io.formats import by_extension
+
+    low = path.lower()
+    if low.endswith(_IMAGES):
+        raise MeshError(f"{path}: an image, not a 3D mesh: use `convexrope image {path}`")
+    fmt = by_extension(path)
+    if fmt is not None:
+        raise MeshError(f"{path}: a {fmt.title} file holds 2D outlines, not a 3D mesh: use "
+                        f"`convexrope grasps {path}` (or `convexrope ropes`)")
 
 
 def mesh_scale(mesh) -> float:

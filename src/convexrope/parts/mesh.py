@@ -14,7 +14,10 @@ rope construction applies to it; more complex solids may be treated through
      is either parallel to one direction, a *side* face, or perpendicular to
      it, a *cap*, and the caps lie in exactly two planes with equal areas),
      the single plane halfway between the caps, whose section is the
-     constant cross-section;
+     constant cross-section; for a thin plate (thickness at most
+     :data:`~convexrope.parts.planes.THIN_PLATE_RATIO` of its smallest
+     extent across), also the principal planes across the thickness, whose
+     sections are thin strips for squeezing the plate across its thickness;
    * otherwise three planes through the centroid (the center of mass of a
      closed mesh, else of its surface), perpendicular to the principal axes
      of inertia, in order of increasing principal moment: the first cuts

@@ -16,7 +16,7 @@ from ._mesh_loading import load_mesh, mesh_scale
 from .frames import PlaneFrame, canonical_direction, plane_frame
 
 __all__ = [
-    "DEFAULT_EXTRUSION_TOL", "Extrusion", "auto_planes", "detect_extrusions",
+    "DEFAULT_EXTRUSION_TOL", "THIN_PLATE_RATIO", "Extrusion", "auto_planes", "detect_extrusions",
     "parallel_planes", "plane", "principal_planes",
 ]
 
@@ -250,6 +250,30 @@ def principal_planes(mesh) -> list[PlaneFrame]:
     return out
 
 
+#: A prism is a thin plate when its length along the axis (the thickness) is
+#: at most this share of its smallest extent across the axis; the automatic
+#: choice then also cuts across the thickness.
+THIN_PLATE_RATIO = 0.1
+
+
+def _across_thickness(mesh, ex: Extrusion) -> list[PlaneFrame]:
+    """For a thin plate, the principal planes that contain the plate's axis
+    (normals across it): their sections are thin strips, for grasps that
+    squeeze the plate across its thickness."""
+    mid = ex.mid_plane()
+    pts = np.asarray(mesh.vertices, dtype=np.float64) - mid.origin
+    ext = [float(np.ptp(pts @ mid.u)), float(np.ptp(pts @ mid.v))]
+    if not ex.length <= THIN_PLATE_RATIO * min(ext):
+        return []
+    out = []
+    for fr in principal_planes(mesh):
+        if abs(float(fr.normal @ ex.axis)) < 0.5:
+            out.append(plane_frame(fr.normal, fr.origin,
+                                   f"across the thickness ({ex.length:.4g}) of a thin plate: "
+                                   + fr.label))
+    return out
+
+
 def auto_planes(mesh, tol: float = DEFAULT_EXTRUSION_TOL):
     """The automatic choice of planes (see the module notes).
 
@@ -257,9 +281,11 @@ def auto_planes(mesh, tol: float = DEFAULT_EXTRUSION_TOL):
     -------
     (planes, extrusion)
         ``[extrusion.mid_plane()]`` and the :class:`Extrusion` when the mesh
-        is a prism, else the three :func:`principal_planes` and ``None``.
+        is a prism (for a thin plate, :data:`THIN_PLATE_RATIO`, also the
+        principal planes across its thickness), else the three
+        :func:`principal_planes` and ``None``.
     """
     ex = detect_extrusions(mesh, tol)
     if ex:
-        return [ex[0].mid_plane()], ex[0]
+        return [ex[0].mid_plane(), *_across_thickness(load_mesh(mesh), ex[0])], ex[0]
     return principal_planes(mesh), None
