@@ -46,19 +46,20 @@ def tree(rings) -> tuple[list[int], list[int], list[int]]:
     lo = np.array([r.min(axis=0) for r in arrs])
     hi = np.array([r.max(axis=0) for r in arrs])
     order = sorted(range(n), key=lambda k: (-area[k], k))
+    idx = np.array(order)
+    lo_o, hi_o = lo[idx], hi[idx]  # in processing order: the first i are placed
     parent = [-1] * n
     depth = [0] * n
-    placed: list[int] = []  # indices already processed (larger or equal area)
-    for k in order:
-        if placed:
-            cand = np.array(placed)
-            inside_box = np.all((lo[cand] <= lo[k]) & (hi[cand] >= hi[k]), axis=1)
-            for j in cand[inside_box][::-1]:  # smallest area first
-                if point_in_ring(arrs[k][0], arrs[j]):
-                    parent[k] = int(j)
-                    depth[k] = depth[j] + 1
-                    break
-        placed.append(k)
+    for i, k in enumerate(order):
+        if i == 0:
+            continue
+        box = ((lo_o[:i, 0] <= lo[k, 0]) & (lo_o[:i, 1] <= lo[k, 1])
+               & (hi_o[:i, 0] >= hi[k, 0]) & (hi_o[:i, 1] >= hi[k, 1]))
+        for j in idx[:i][box][::-1].tolist():  # smallest area first
+            if point_in_ring(arrs[k][0], arrs[j]):
+                parent[k] = j
+                depth[k] = depth[j] + 1
+                break
     return order, parent, depth
 
 
