@@ -8,6 +8,7 @@ import pytest
 OPTIONAL = [
     "shapely", "matplotlib", "defusedxml", "ezdxf", "rich", "jsonschema",
     "trimesh", "scipy", "networkx", "lxml", "skimage", "PIL", "mapbox_earcut", "rtree",
+    "svgelements", "cascadio", "pyogrio", "pyarrow",
 ]
 
 

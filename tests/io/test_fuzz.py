@@ -87,6 +87,30 @@ SEEDS["svg-shapes"] = (
     b'<polyline class="o" points="60,0 70,0 65,9"/>'
     b'<path fill-rule="evenodd" d="M0 30 h30 v20 h-30 z M5 35 h5 v5 h-5 z '
     b'M40 30 a10 10 0 1 0 20 0 a10 10 0 1 0 -20 0 z"/></svg>')
+def _flatgeobuf() -> bytes:
+    """Two polygon features (one with a hole) and attributes, by pyogrio."""
+    import tempfile
+
+    import numpy as np
+    import pyogrio.raw
+    import shapely
+
+    geoms = np.array([shapely.to_wkb(shapely.Polygon([(0, 0), (4, 0), (4, 4), (2, 1), (0, 4)])),
+                      shapely.to_wkb(shapely.Polygon([(10, 0), (20, 0), (20, 9), (10, 9)],
+                                                     [[(12, 2), (14, 2), (13, 4)]]))],
+                     dtype=object)
+    with tempfile.TemporaryDirectory() as tmp:
+        pyogrio.raw.write(f"{tmp}/p.fgb", geoms, [np.array(["a", "b"], dtype=object)],
+                          ["name"], driver="FlatGeobuf", geometry_type="Polygon",
+                          crs="EPSG:3857")
+        with open(f"{tmp}/p.fgb", "rb") as fh:
+            return fh.read()
+
+
+try:
+    SEEDS["gis-fgb"] = _flatgeobuf()
+except ImportError:  # pragma: no cover - without the [gis] extra
+    pass
 SEEDS["dxf-chains"] = _dxf_drawing(False)
 SEEDS["dxf-binary"] = _dxf_drawing(True)
 

@@ -106,9 +106,9 @@ class InputOptions:
     fmt : str or None
         The format forced.
     layers : tuple of str
-        DXF layers kept (all when empty).
+        DXF or GIS layers kept (all when empty).
     units : str or None
-        DXF: the unit to convert the drawing to.
+        DXF, SVG: the unit to convert the drawing to.
     gap : float or None
         DXF: the gap tolerance of chaining (default: ``tolerance``).
     strokes : bool
@@ -155,10 +155,12 @@ input_options = _packed("inp", InputOptions, [
                  case_sensitive=False), default=None,
                  help="Read FILE as this format (default: by extension, else by content)."),
     click.option("--layer", "layers", multiple=True, metavar="NAME",
-                 help="DXF: read only entities on this layer (repeat for several)."),
+                 help="DXF: read only entities on this layer; GIS: read only this layer "
+                      "(repeat for several)."),
     click.option("--units", type=click.Choice(list(cio.UNITS), case_sensitive=False),
                  default=None,
-                 help="DXF: convert from the drawing's $INSUNITS to these units."),
+                 help="DXF: convert from the drawing's $INSUNITS to these units; SVG: "
+                      "from the unit its width and viewBox give."),
     click.option("--gap", type=click.FloatRange(min=0), default=None,
                  help="DXF: join curve ends at most this far apart, in drawing units "
                       "[default: --tolerance]."),

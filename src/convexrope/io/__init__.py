@@ -20,6 +20,8 @@ svg         every shape element, use/defs, fill rules, units; curves   ``svg``
             flattened; stroke-only shapes warned (``strokes=True``)
 dxf         LINE, ARC, CIRCLE, ELLIPSE, SPLINE, polylines chained into ``dxf``
             parts with holes; blocks; binary; layers; ``$INSUNITS``
+gis         GeoPackage, Shapefile, FlatGeobuf (pyogrio); read only     ``gis``
+geoparquet  GeoParquet, WKB geometry (pyarrow); read only              ``gis``
 ==========  =========================================================  ========
 
 The format is chosen by the file's extension, else recognised from the
@@ -61,7 +63,7 @@ __all__ = [
     "from_json", "schema", "to_document", "to_json", "validate",
 ]
 
-_CLOSED_RING_FORMATS = ("geojson", "wkt", "wkb", "svg", "dxf")
+_CLOSED_RING_FORMATS = ("geojson", "wkt", "wkb", "svg", "dxf", "gis", "geoparquet")
 
 
 
@@ -170,10 +172,11 @@ def parse(
         Mirror y to -y (after scaling): SVG and image coordinates point y
         down, so a flip makes a plot with y up look like the drawing.
     layers : iterable of str, optional
-        DXF: keep only the entities on these layers.
+        DXF: keep only the entities on these layers (GIS: read this layer).
     units : str, optional
         DXF: convert from the drawing's ``$INSUNITS`` to this unit (a key of
-        :data:`UNITS`), before ``scale``.
+        :data:`UNITS`), before ``scale``; SVG: from the user unit the root's
+        ``width`` and ``viewBox`` give.
     gap : float, optional
         DXF: join curve ends at most this far apart (default ``tolerance``).
     strokes : bool
@@ -305,7 +308,7 @@ def dumps(polygons, format: str, *, names=None) -> bytes:  # noqa: A002
     :func:`to_records`).  Coordinates are written exactly (shortest float
     text that reads back the same), vertex order kept."""
     f = _format(format)
-    if f.writer is None:  # pragma: no cover - every format writes today
+    if f.writer is None:  # GIS formats are read only
         raise UnknownFormatError(f"{f.title} cannot be written")
     if not f.available:
         raise missing(f"writing {f.title}", f.missing_module, f.extra)

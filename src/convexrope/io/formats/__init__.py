@@ -12,7 +12,7 @@ import importlib.util
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from . import dxf, jsonfmt, svg, text, wkb, wkt
+from . import dxf, gis, jsonfmt, svg, text, wkb, wkt
 from ._base import (
     DEFAULT_TOLERANCE,
     MissingDependencyError,
@@ -98,6 +98,15 @@ FORMATS: dict[str, Format] = {
                "closed outlines (--gap), nested into parts with holes; blocks expanded; "
                "ASCII or binary; --layer, $INSUNITS (--units); via ezdxf.", extra="dxf",
                module="ezdxf", binary=True),
+        Format("gis", "GIS vector", (".gpkg", ".shp", ".fgb"), gis.read_gis_bytes, None,
+               "GeoPackage, Shapefile (read from its path), FlatGeobuf via pyogrio (GDAL): "
+               "one part per polygon feature, its attributes as properties; every layer, "
+               "or --layer.", extra="gis", module="pyogrio", binary=True),
+        Format("geoparquet", "GeoParquet", (".parquet", ".geoparquet"),
+               gis.read_geoparquet_bytes, None,
+               "GeoParquet (WKB geometry column) via pyarrow: one part per polygon row, "
+               "the other columns as properties.", extra="gis", module="pyarrow",
+               binary=True),
     )
 }
 
@@ -154,6 +163,10 @@ def sniff(data: bytes) -> Format | None:
     """The format recognised from content alone, or None."""
     if dxf.looks_like_dxf(data):
         return FORMATS["dxf"]
+    if gis.looks_like_gis(data):
+        return FORMATS["gis"]
+    if gis.looks_like_parquet(data):
+        return FORMATS["geoparquet"]
     if wkb.looks_like_wkb(data):
         return FORMATS["wkb"]
     chunk = data[:65536]
