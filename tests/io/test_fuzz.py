@@ -47,6 +47,74 @@ SEEDS = {
 }
 
 
+def _dxf_drawing(binary: bool) -> bytes:
+    """A part drawing as CAD programs write it: an outline of LINEs and ARCs
+    with a CIRCLE hole, a SPLINE closed by a LINE, and a block reference."""
+    import io as pyio
+    import tempfile
+
+    import ezdxf
+
+    doc = ezdxf.new("R2010")
+    msp = doc.modelspace()
+    msp.add_line((0, 0), (20, 0))
+    msp.add_arc((20, 5), 5, -90, 90)
+    msp.add_line((20, 10), (0, 10))
+    msp.add_line((0, 10), (0, 0))
+    msp.add_circle((8, 5), 2)
+    msp.add_open_spline([(40, 0), (43, 8), (47, -4), (50, 0)])
+    msp.add_line((50, 0), (40, 0))
+    blk = doc.blocks.new("TAB")
+    blk.add_lwpolyline([(0, 0, 0.5), (6, 0), (6, 3), (0, 3)], format="xyb", close=True)
+    msp.add_blockref("TAB", (60, 0), dxfattribs={"rotation": 30})
+    if not binary:
+        buf = pyio.StringIO()
+        doc.write(buf)
+        return buf.getvalue().encode()
+    with tempfile.TemporaryDirectory() as tmp:
+        doc.saveas(f"{tmp}/d.dxf", fmt="bin")
+        with open(f"{tmp}/d.dxf", "rb") as fh:
+            return fh.read()
+
+
+SEEDS["svg-shapes"] = (
+    b'<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" '
+    b'width="100mm" viewBox="0 0 100 60"><style>.o { fill: none; stroke: #000 }</style>'
+    b'<defs><polygon id="t" points="0,0 4,0 0,3"/></defs>'
+    b'<use xlink:href="#t" x="50" y="40" transform="rotate(10)"/>'
+    b'<circle cx="10" cy="10" r="6"/><ellipse cx="30" cy="10" rx="8" ry="3"/>'
+    b'<rect x="45" y="2" width="12" height="8" rx="2"/><line x1="0" y1="0" x2="9" y2="9"/>'
+    b'<polyline class="o" points="60,0 70,0 65,9"/>'
+    b'<path fill-rule="evenodd" d="M0 30 h30 v20 h-30 z M5 35 h5 v5 h-5 z '
+    b'M40 30 a10 10 0 1 0 20 0 a10 10 0 1 0 -20 0 z"/></svg>')
+def _flatgeobuf() -> bytes:
+    """Two polygon features (one with a hole) and attributes, by pyogrio."""
+    import tempfile
+
+    import numpy as np
+    import pyogrio.raw
+    import shapely
+
+    geoms = np.array([shapely.to_wkb(shapely.Polygon([(0, 0), (4, 0), (4, 4), (2, 1), (0, 4)])),
+                      shapely.to_wkb(shapely.Polygon([(10, 0), (20, 0), (20, 9), (10, 9)],
+                                                     [[(12, 2), (14, 2), (13, 4)]]))],
+                     dtype=object)
+    with tempfile.TemporaryDirectory() as tmp:
+        pyogrio.raw.write(f"{tmp}/p.fgb", geoms, [np.array(["a", "b"], dtype=object)],
+                          ["name"], driver="FlatGeobuf", geometry_type="Polygon",
+                          crs="EPSG:3857")
+        with open(f"{tmp}/p.fgb", "rb") as fh:
+            return fh.read()
+
+
+try:
+    SEEDS["gis-fgb"] = _flatgeobuf()
+except ImportError:  # pragma: no cover - without the [gis] extra
+    pass
+SEEDS["dxf-chains"] = _dxf_drawing(False)
+SEEDS["dxf-binary"] = _dxf_drawing(True)
+
+
 @st.composite
 def mutated(draw, seed: bytes) -> bytes:
     data = bytearray(seed)
@@ -103,7 +171,7 @@ def test_mutated_files_read_or_fail_clearly(fmt):
     @SETTINGS
     @given(data=mutated(SEEDS[fmt]), auto=st.booleans())
     def run(data, auto):
-        _check_read(data, None if auto else fmt)
+        _check_read(data, None if auto else fmt.split("-")[0])
 
     run()
 

@@ -212,7 +212,7 @@ def test_dxf_bulge_and_notes():
     coarse = io.read(DATA / "parts.dxf", tolerance=0.5)[0].vertices
     assert 4 < len(coarse) < len(square)
     np.testing.assert_array_equal(res[1].vertices, [[20, 0], [24, 0], [24, 4], [22, 1], [20, 4]])
-    assert any("open polyline" in n and "SKETCH" in n for n in res.notes)
+    assert any("open curve" in n and "SKETCH" in n for n in res.notes)
 
 
 # --------------------------------------------------------------------------
@@ -236,7 +236,8 @@ BROKEN = [
     pytest.param("xxe.svg", 2, None, None, ["external entity 'secret'", "refused"],
                  marks=needs_svg),
     pytest.param("broken.dxf", 8, None, None, ["invalid DXF", "abc"], marks=needs_dxf),
-    pytest.param("open_only.dxf", None, None, None, ["no closed LWPOLYLINE or POLYLINE"],
+    pytest.param("open_only.dxf", None, None, None, ["no closed outline", "1 LWPOLYLINE",
+                                                     "largest gap", "is 10 at"],
                  marks=needs_dxf),
 ]
 
@@ -366,9 +367,11 @@ AWKWARD = [[0.1, 0.2], [1 / 3, -1e-7], [123456.789, 2**-30], [5.5e3, 1e5], [-0.0
 def _writable():
     out = []
     for name, f in FORMATS.items():
+        if f.writer is None:  # read-only formats (GIS)
+            continue
         marks = []
-        if f.module and importlib.util.find_spec(f.module) is None:
-            marks = [pytest.mark.skip(reason=f"needs {f.module}")]
+        if not f.available:
+            marks = [pytest.mark.skip(reason=f"needs {f.missing_module}")]
         out.append(pytest.param(name, marks=marks))
     return out
 

@@ -7,18 +7,22 @@
 
 Formats (``convexrope formats`` lists them with their state here):
 
-========  ===========================================================  ========
-name      content                                                      extra
-========  ===========================================================  ========
-xy        the paper's format: one ``x y`` pair per line                -
-csv       CSV with or without header (x/y columns, optional polygon id) -
-json      list of pairs, ``{"vertices": ...}``, convexrope documents   -
-geojson   Polygon, MultiPolygon, Feature(Collection), GeometryCollection -
-wkt       WKT / EWKT (POLYGON, MULTIPOLYGON, GEOMETRYCOLLECTION)        -
-wkb       WKB / EWKB, raw or hex, either byte order                    -
-svg       path, polygon, polyline, rect; transforms; curves flattened  ``svg``
-dxf       closed LWPOLYLINE / POLYLINE, bulges flattened               ``dxf``
-========  ===========================================================  ========
+==========  =========================================================  ========
+name        content                                                    extra
+==========  =========================================================  ========
+xy          the paper's format: one ``x y`` pair per line              -
+csv         CSV with or without header (x/y columns, optional id)      -
+json        list of pairs, ``{"vertices": ...}``, convexrope documents -
+geojson     Polygon, MultiPolygon, Feature(Collection), collections    -
+wkt         WKT / EWKT (POLYGON, MULTIPOLYGON, GEOMETRYCOLLECTION)      -
+wkb         WKB / EWKB, raw or hex, either byte order                  -
+svg         every shape element, use/defs, fill rules, units; curves   ``svg``
+            flattened; stroke-only shapes warned (``strokes=True``)
+dxf         LINE, ARC, CIRCLE, ELLIPSE, SPLINE, polylines chained into ``dxf``
+            parts with holes; blocks; binary; layers; ``$INSUNITS``
+gis         GeoPackage, Shapefile, FlatGeobuf (pyogrio); read only     ``gis``
+geoparquet  GeoParquet, WKB geometry (pyarrow); read only              ``gis``
+==========  =========================================================  ========
 
 The format is chosen by the file's extension, else recognised from the
 content; ``format=`` forces one.  A file may hold several polygons: every
@@ -42,9 +46,11 @@ from .documents import from_json, schema, to_document, to_json, validate
 from .formats import FORMATS, Format, detect, get
 from .formats._base import (
     DEFAULT_TOLERANCE,
+    UNITS,
     MissingDependencyError,
     ParseError,
     PolygonRecord,
+    ReadWarning,
     UnknownFormatError,
     as_vertices,
 )
@@ -57,29 +63,26 @@ __all__ = [
     "from_json", "schema", "to_document", "to_json", "validate",
 ]
 
-_CLOSED_RING_FORMATS = ("geojson", "wkt", "wkb", "svg", "dxf")
+_CLOSED_RING_FORMATS = ("geojson", "wkt", "wkb", "svg", "dxf", "gis", "geoparquet")
 
-#: Length units accepted by :func:`parse_scale`, in millimetres.
-UNITS = {
-    "nm": 1e-6, "um": 1e-3, "mm": 1.0, "cm": 10.0, "dm": 100.0, "m": 1000.0, "km": 1e6,
-    "in": 25.4, "ft": 304.8, "yd": 914.4, "mil": 0.0254, "thou": 0.0254,
-    "pt": 25.4 / 72, "pc": 25.4 / 6, "px": 25.4 / 96,
-}
 
 
 @dataclass
 class ReadResult:
     """The polygons of one file (a sequence of :class:`PolygonRecord`).
 
-    ``format`` is the format used, ``source`` the file name and ``notes``
+    ``format`` is the format used, ``source`` the file name, ``notes``
     things worth telling that are not errors (holes ignored, open DXF
-    polylines skipped, ...).
+    curves left over, ...) and ``warnings`` signs that the file may not
+    have been read as its author meant (stroke-only SVG shapes skipped, a
+    drawing made of many tiny fragments).
     """
 
     polygons: list[PolygonRecord]
     format: str
     source: str
     notes: list[str] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
 
     def __iter__(self):
         return iter(self.polygons)
@@ -145,6 +148,10 @@ def parse(
     scale: float | str = 1.0,
     tolerance: float = DEFAULT_TOLERANCE,
     flip_y: bool = False,
+    layers=None,
+    units: str | None = None,
+    gap: float | None = None,
+    strokes: bool = False,
 ) -> ReadResult:
     """Read polygons from the content of a file (bytes or text).
 
@@ -164,6 +171,19 @@ def parse(
     flip_y : bool
         Mirror y to -y (after scaling): SVG and image coordinates point y
         down, so a flip makes a plot with y up look like the drawing.
+    layers : iterable of str, optional
+        DXF: keep only the entities on these layers (GIS: read this layer).
+    units : str, optional
+        DXF: convert from the drawing's ``$INSUNITS`` to this unit (a key of
+        :data:`UNITS`), before ``scale``; SVG: from the user unit the root's
+        ``width`` and ``viewBox`` give.
+    gap : float, optional
+        DXF: join curve ends at most this far apart (default ``tolerance``).
+    strokes : bool
+        SVG: read stroke-only (unfilled) shapes as outlines without a warning.
+
+    Each record's ``tol`` (the distance its vertices may be from the drawn
+    shape) is scaled with the coordinates.
 
     Raises
     ------
@@ -178,9 +198,10 @@ def parse(
     raw = data.encode("utf-8") if isinstance(data, str) else bytes(data)
     f = _format(format) or detect(raw, name)
     if not f.available:
-        raise missing(f"reading {f.title}", f.module, f.extra)
+        raise missing(f"reading {f.title}", f.missing_module, f.extra)
     s = parse_scale(scale)
-    records, notes = f.reader(raw, name, tolerance=tolerance)
+    records, notes = f.reader(raw, name, tolerance=tolerance, layers=layers, units=units,
+                              gap=gap, strokes=strokes)
     if not records:  # only skipped geometries (null, EMPTY): nothing to analyse is an error
         why = "; ".join(n[len(name) + 2:] if n.startswith(f"{name}: ") else n for n in notes)
         raise ParseError(f"no polygon to analyse{f' ({why})' if why else ''}", source=name)
@@ -198,7 +219,9 @@ def parse(
                 r.properties = {**r.properties, "scale": s}
             if flip_y:
                 r.properties = {**r.properties, "flip_y": True}
-    return ReadResult(records, f.name, name, list(notes))
+    warns = [str(n) for n in notes if isinstance(n, ReadWarning)]
+    notes = [str(n) for n in notes if not isinstance(n, ReadWarning)]
+    return ReadResult(records, f.name, name, notes, warns)
 
 
 def read(
@@ -209,9 +232,11 @@ def read(
     tolerance: float = DEFAULT_TOLERANCE,
     name: str | None = None,
     flip_y: bool = False,
+    **options,
 ) -> ReadResult:
     """Read polygons from a file name, ``"-"`` (standard input) or a binary
-    file object; see :func:`parse` for the options."""
+    file object; see :func:`parse` for the options (``layers``, ``units``,
+    ``gap``, ``strokes`` too)."""
     if hasattr(source, "read"):
         data = source.read()
         label = name or getattr(source, "name", "<input>")
@@ -231,7 +256,7 @@ def read(
     if isinstance(data, str):
         data = data.encode("utf-8")
     return parse(data, format, name=str(label), scale=scale, tolerance=tolerance,
-                 flip_y=flip_y)
+                 flip_y=flip_y, **options)
 
 
 def read_vertices(source, format: str | None = None, **kw) -> np.ndarray:  # noqa: A002
@@ -273,7 +298,7 @@ def to_records(polygons, names=None) -> list[PolygonRecord]:
             rec = PolygonRecord(as_vertices(v), name=f"polygon {k}", index=k)
         if names is not None:
             rec = PolygonRecord(rec.vertices, name=names[k], source=rec.source, index=k,
-                                holes=rec.holes, properties=rec.properties)
+                                holes=rec.holes, properties=rec.properties, tol=rec.tol)
         out.append(rec)
     return out
 
@@ -283,10 +308,10 @@ def dumps(polygons, format: str, *, names=None) -> bytes:  # noqa: A002
     :func:`to_records`).  Coordinates are written exactly (shortest float
     text that reads back the same), vertex order kept."""
     f = _format(format)
-    if f.writer is None:  # pragma: no cover - every format writes today
+    if f.writer is None:  # GIS formats are read only
         raise UnknownFormatError(f"{f.title} cannot be written")
     if not f.available:
-        raise missing(f"writing {f.title}", f.module, f.extra)
+        raise missing(f"writing {f.title}", f.missing_module, f.extra)
     recs = to_records(polygons, names)
     if not recs:
         raise ValueError("nothing to write: no polygon")

@@ -12,7 +12,7 @@ import importlib.util
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from . import dxf, jsonfmt, svg, text, wkb, wkt
+from . import dxf, gis, jsonfmt, svg, text, wkb, wkt
 from ._base import (
     DEFAULT_TOLERANCE,
     MissingDependencyError,
@@ -36,13 +36,19 @@ class Format:
     writer: Callable | None
     description: str
     extra: str | None = None  # pip extra that provides the dependency
-    module: str | None = None  # the module the extra installs
+    module: str | tuple | None = None  # the module(s) the extra installs
     binary: bool = False
     multi: bool = True  # whether one file can hold several polygons
 
     @property
+    def missing_module(self) -> str | None:
+        """The first module of the format's extra that is not installed."""
+        mods = (self.module,) if isinstance(self.module, str) else self.module or ()
+        return next((m for m in mods if importlib.util.find_spec(m) is None), None)
+
+    @property
     def available(self) -> bool:
-        return self.module is None or importlib.util.find_spec(self.module) is not None
+        return self.missing_module is None
 
     def info(self) -> dict:
         return {
@@ -82,12 +88,25 @@ FORMATS: dict[str, Format] = {
                "Well-known binary (ISO or EWKB, either byte order) or hex WKB one per line; "
                "Polygon, MultiPolygon, GeometryCollection.", binary=True),
         Format("svg", "SVG", (".svg",), svg.read_svg_bytes, svg.write_svg,
-               "path, polygon, polyline and rect elements with transforms; curves "
-               "flattened to --tolerance; parsed with defusedxml (entities refused).",
-               extra="svg", module="defusedxml"),
+               "path, polygon, polyline, rect, circle, ellipse (via svgelements): "
+               "transforms, use/defs, units; fill rules make holes; stroke-only shapes "
+               "warned (--strokes reads them); curves flattened to --tolerance; parsed "
+               "with defusedxml first (entities refused).",
+               extra="svg", module=("defusedxml", "svgelements")),
         Format("dxf", "DXF", (".dxf",), dxf.read_dxf_bytes, dxf.write_dxf,
-               "Closed LWPOLYLINE and 2D POLYLINE entities (bulges flattened to "
-               "--tolerance), via ezdxf.", extra="dxf", module="ezdxf", binary=True),
+               "LINE, ARC, CIRCLE, ELLIPSE, SPLINE, LWPOLYLINE, POLYLINE chained into "
+               "closed outlines (--gap), nested into parts with holes; blocks expanded; "
+               "ASCII or binary; --layer, $INSUNITS (--units); via ezdxf.", extra="dxf",
+               module="ezdxf", binary=True),
+        Format("gis", "GIS vector", (".gpkg", ".shp", ".fgb"), gis.read_gis_bytes, None,
+               "GeoPackage, Shapefile (read from its path), FlatGeobuf via pyogrio (GDAL): "
+               "one part per polygon feature, its attributes as properties; every layer, "
+               "or --layer.", extra="gis", module="pyogrio", binary=True),
+        Format("geoparquet", "GeoParquet", (".parquet", ".geoparquet"),
+               gis.read_geoparquet_bytes, None,
+               "GeoParquet (WKB geometry column) via pyarrow: one part per polygon row, "
+               "the other columns as properties.", extra="gis", module="pyarrow",
+               binary=True),
     )
 }
 
@@ -144,6 +163,10 @@ def sniff(data: bytes) -> Format | None:
     """The format recognised from content alone, or None."""
     if dxf.looks_like_dxf(data):
         return FORMATS["dxf"]
+    if gis.looks_like_gis(data):
+        return FORMATS["gis"]
+    if gis.looks_like_parquet(data):
+        return FORMATS["geoparquet"]
     if wkb.looks_like_wkb(data):
         return FORMATS["wkb"]
     chunk = data[:65536]
