@@ -3,7 +3,8 @@
 One command group, one module per subcommand family, in the style of
 rasterio's ``rio``: ``ropes`` (:mod:`.ropes`), ``grasps`` (:mod:`.grasps`),
 ``plot`` (:mod:`.plot`), ``demo`` (:mod:`.demo`), ``formats`` and
-``convert`` (:mod:`.formats`), ``mesh`` and ``image`` (:mod:`.parts`).  What
+``convert`` (:mod:`.formats`), ``mesh`` and ``image`` (:mod:`.parts`),
+``batch`` (:mod:`.batch`).  What
 they share is in :mod:`._common` (exit codes, the error guard, reading the
 input, notes on standard error), :mod:`._options` (the option sets) and
 :mod:`._output` (tables, numbers, JSON documents).
@@ -30,6 +31,7 @@ import click
 from .._version import __version__
 from ._common import CONTEXT_SETTINGS, EPILOG
 from ._options import common_options
+from .batch import batch_cmd
 from .demo import demo_cmd
 from .formats import convert_cmd, formats_cmd
 from .grasps import grasps_cmd
@@ -52,5 +54,5 @@ def main() -> None:
 
 
 for _command in (ropes_cmd, grasps_cmd, plot_cmd, demo_cmd, formats_cmd, convert_cmd, mesh_cmd,
-                 image_cmd):
+                 image_cmd, batch_cmd):
     main.add_command(_command)

@@ -3,7 +3,8 @@
 Every JSON the command line prints is one *document*::
 
     {"schema_version": "1.0",
-     "kind": "ropes" | "grasps" | "demo" | "polygons" | "formats" | "mesh" | "image",
+     "kind": "ropes" | "grasps" | "demo" | "polygons" | "formats" | "mesh" | "image"
+             | "batch",
      "convexrope_version": "...", ...}
 
 Polygon documents (``polygons``, ``ropes``, ``grasps``, ``demo``) hold
@@ -75,7 +76,7 @@ from .._version import __version__
 SCHEMA_VERSION = "1.0"
 SCHEMA_FILE = "convexrope.schema.json"
 SCHEMA_ID = "urn:convexrope:schema:1.0"
-KINDS = ("polygons", "ropes", "grasps", "demo", "formats", "mesh", "image")
+KINDS = ("polygons", "ropes", "grasps", "demo", "formats", "mesh", "image", "batch")
 #: The kinds whose documents hold ``results`` (one per polygon).
 RESULT_KINDS = ("polygons", "ropes", "grasps", "demo")
 
