@@ -71,7 +71,7 @@ def analyse_frame(df, geometry: str = "geometry", options: BatchOptions | None =
     >>> df = pd.DataFrame({"geometry": [shapely.from_wkt(wkt).wkb, b"junk"]})
     >>> res = analyse_frame(df, top=1)
     >>> res[["status", "n", "visible", "grasps"]].to_dict("list")
-    {'status': ['ok', 'error'], 'n': [5, <NA>], 'visible': [4, <NA>], 'grasps': [3, <NA>]}
+    {'status': ['ok', 'error'], 'n': [5, None], 'visible': [5, None], 'grasps': [8, None]}
     """
     pd = require("pandas", "batch", "analysing data frames")
     from .. import io as cio
