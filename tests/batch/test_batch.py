@@ -199,3 +199,16 @@ def test_command_line_json_summary_progress_and_exit_codes(few, tmp_path):
     assert "1 of 7 parts failed" in res.stderr
     res = runner.invoke(main, ["batch", str(d), "--out", str(tmp_path / "o3"), "--top", "0"])
     assert res.exit_code == 2
+
+
+def test_ropes_only_runs_plan_no_grasps(few, tmp_path):
+    d, _ = few
+    a = batch.run([d], tmp_path / "a", top=2)
+    b = batch.run([d], tmp_path / "b", grasps=False, vertices=True)
+    assert b.grasps == 0 and batch.read_table(tmp_path / "b", "grasps").num_rows == 0
+    pa_, pb = (batch.read_table(tmp_path / x).to_pylist() for x in "ab")
+    assert [(r["n"], r["visible"], r["hull"]) for r in pa_] == [
+        (r["n"], r["visible"], r["hull"]) for r in pb]
+    assert {r["grasps"] for r in pb} == {None} and b.vertices == sum(
+        r["n"] or 0 for r in pb)
+    assert a.grasps > 0

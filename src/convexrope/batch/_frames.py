@@ -108,14 +108,15 @@ def analyse_frame(df, geometry: str = "geometry", options: BatchOptions | None =
             continue
         best = None
         for o in outs:
-            if len(o.grasps) and (best is None or o.grasps[0].score > best.score):
-                best = o.grasps[0]
+            g = o.grasps
+            if g is not None and len(g) and (best is None or g[0].score > best.score):
+                best = g[0]
         for name, v in (
                 ("status", "ok"), ("polygons", len(outs)),
                 ("n", sum(int(o.ropes.n) for o in outs)),
                 ("hull", sum(len(o.ropes.hull) for o in outs)),
                 ("visible", sum(int(o.ropes.visible.sum()) for o in outs)),
-                ("grasps", sum(int(o.grasps.total) for o in outs)),
+                ("grasps", sum(int(o.grasps.total) for o in outs) if opts.grasps else None),
                 ("best_score", float("nan") if best is None else best.score),
                 ("best_width", float("nan") if best is None else best.width),
                 ("error_type", None), ("error_message", None)):

@@ -126,9 +126,9 @@ def parts_table(outcomes, partition: int):
         c["n"].append(int(r.n))
         c["hull"].append(len(r.hull))
         c["visible"].append(int(np.count_nonzero(r.visible)))
-        c["grasps"].append(int(g.total))
-        c["grasps_kept"].append(len(g))
-        c["best_score"].append(float(g[0].score) if len(g) else None)
+        c["grasps"].append(None if g is None else int(g.total))
+        c["grasps_kept"].append(None if g is None else len(g))
+        c["best_score"].append(float(g[0].score) if g is not None and len(g) else None)
     return _build("parts", c)
 
 
@@ -136,7 +136,7 @@ def grasps_table(outcomes, partition: int):
     """The ``grasps`` rows of ``outcomes`` (the parts that have grasps)."""
     c = _empty("grasps")
     for o in outcomes:
-        if o.error is not None or not len(o.grasps):
+        if o.error is not None or o.grasps is None or not len(o.grasps):
             continue
         lifted = o.grasps3d
         for rank, g in enumerate(o.grasps, start=1):

@@ -45,6 +45,10 @@ class BatchOptions:
     kinds : tuple of str
     top : int or None
         Keep the ``top`` best grasps of each part (None: all).
+    grasps : bool
+        Plan grasps (False: the convex ropes and external visibility only,
+        as a GIS user wants of building footprints; the ``grasps`` table is
+        then empty and the grasp columns of ``parts`` null).
     vertices : bool
         Also write the per-vertex ``ropes`` table.
     validate : bool
@@ -67,6 +71,7 @@ class BatchOptions:
     angle_tol: float | None = None
     kinds: tuple = KINDS
     top: int | None = None
+    grasps: bool = True
     vertices: bool = False
     validate: bool = True
     tolerance: float = cio.DEFAULT_TOLERANCE
@@ -101,7 +106,7 @@ class BatchOptions:
         return documents.jsonable({
             "gripper": documents.gripper_record(self.gripper),
             "angle_tol": self.angle_tol, "kinds": list(self.kinds), "top": self.top,
-            "vertices": self.vertices, "validate": self.validate,
+            "grasps": self.grasps, "vertices": self.vertices, "validate": self.validate,
             "tolerance": self.tolerance, "scale": str(self.scale), "flip_y": self.flip_y,
             "format": self.format, "geometry_column": self.geometry_column,
             "id_column": self.id_column, "chunk_size": int(self.chunk_size),
@@ -175,7 +180,7 @@ def _polygon_records(opts: BatchOptions, records, item: int, source: str, fmt: s
         t0 = time.perf_counter()
         try:
             r = ropes(rec.vertices, validate=opts.validate)
-            g = grasps(r, opts.gripper, **search)
+            g = grasps(r, opts.gripper, **search) if opts.grasps else None
         except Exception as exc:  # noqa: BLE001 - one bad part never stops the others
             out.append(_failed(item, rec.index, source, "polygon", rec.name, exc,
                                share + time.perf_counter() - t0, **kw))
@@ -216,8 +221,10 @@ def _mesh_file(opts: BatchOptions, item: int, path: str) -> list[PartOutcome]:
                  "piece": s.piece.piece, "mode": res.mode}
         out.append(PartOutcome(item, s.index, path, "mesh", f"{path}: section {s.index}",
                                format="mesh", properties=props, holes=len(s.piece.holes),
-                               tolerance=float(tol), ropes=s.ropes, grasps=s.grasps,
-                               grasps3d=tuple(s.grasps3d), seconds=share))
+                               tolerance=float(tol), ropes=s.ropes,
+                               grasps=s.grasps if opts.grasps else None,
+                               grasps3d=tuple(s.grasps3d) if opts.grasps else None,
+                               seconds=share))
     return out
 
 
@@ -239,8 +246,8 @@ def _image_file(opts: BatchOptions, item: int, path: str) -> list[PartOutcome]:
                  "raw_points": c.raw_points}
         out.append(PartOutcome(item, c.index, path, "image", f"{path}: contour {c.index}",
                                format="image", properties=props, holes=c.holes,
-                               tolerance=float(c.tolerance), ropes=c.ropes, grasps=c.grasps,
-                               seconds=share))
+                               tolerance=float(c.tolerance), ropes=c.ropes,
+                               grasps=c.grasps if opts.grasps else None, seconds=share))
     return out
 
 

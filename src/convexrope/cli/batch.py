@@ -26,6 +26,8 @@ __all__ = ["batch_cmd"]
 _OPTIONS = [
     click.option("-o", "--out", "out", required=True, metavar="DIR",
                  help="Output directory (created; a rerun into it resumes)."),
+    click.option("--no-grasps", is_flag=True,
+                 help="Convex ropes and external visibility only: no grasp planning."),
     click.option("--vertices", is_flag=True,
                  help="Also write the per-vertex ropes table (visible, sources, arcs, "
                       "clearances)."),
@@ -81,7 +83,7 @@ def batch_cmd(inputs, grip, as_json, indent, **kw) -> None:
     _run(inputs, grip, as_json, indent, **kw)
 
 
-def _run(inputs, grip, as_json, indent, out, vertices, chunk_size, scheduler, workers,
+def _run(inputs, grip, as_json, indent, out, no_grasps, vertices, chunk_size, scheduler, workers,
          max_partitions, overwrite, geometry_column, id_column, no_validate, tolerance,
          scale, flip_y, fmt) -> None:
     st = common.state()
@@ -95,9 +97,9 @@ def _run(inputs, grip, as_json, indent, out, vertices, chunk_size, scheduler, wo
         opts = batch.BatchOptions(
             gripper=grip.gripper(), kinds=grip.kinds, top=grip.top,
             angle_tol=None if grip.angle_tol is None else math.radians(grip.angle_tol),
-            vertices=vertices, validate=not no_validate, tolerance=tolerance, scale=scale,
-            flip_y=flip_y, format=fmt, geometry_column=geometry_column, id_column=id_column,
-            chunk_size=chunk_size)
+            grasps=not no_grasps, vertices=vertices, validate=not no_validate,
+            tolerance=tolerance, scale=scale, flip_y=flip_y, format=fmt,
+            geometry_column=geometry_column, id_column=id_column, chunk_size=chunk_size)
         bar = _Bar(enabled=not st.quiet)
         try:
             rep = batch.run(inputs, out, opts, scheduler=scheduler, workers=workers,
