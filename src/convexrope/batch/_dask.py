@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import warnings
 
 from ..errors import require
 
@@ -47,9 +48,11 @@ def open_client(scheduler: str | None, workers: int | None):
         client = distributed.Client(scheduler)
         cluster = None
     else:
-        cluster = distributed.LocalCluster(
-            n_workers=workers or worker_count(), threads_per_worker=1, processes=True,
-            dashboard_address=None, silence_logs=40)
+        with warnings.catch_warnings():  # another cluster on this machine has port 8787
+            warnings.filterwarnings("ignore", message="Port .* is already in use")
+            cluster = distributed.LocalCluster(
+                n_workers=workers or worker_count(), threads_per_worker=1, processes=True,
+                dashboard_address=None, silence_logs=40)
         client = distributed.Client(cluster)
     try:
         register(client)

@@ -177,6 +177,7 @@ def run(inputs, out, options: BatchOptions | None = None, *, scheduler: str | No
     >>> rep = run([d / "a.wkt"], d / "out", top=3)
     >>> rep.status, rep.parts, rep.errors, rep.grasps
     ('complete', 1, 0, 3)
+    >>> import shutil; shutil.rmtree(d)
     """
     t0 = time.perf_counter()
     opts = options if options is not None else BatchOptions(**kw)
@@ -223,8 +224,9 @@ def run(inputs, out, options: BatchOptions | None = None, *, scheduler: str | No
         if progress is not None:
             progress(items_done, total)
 
-    mode = scheduler.lower() if isinstance(scheduler, str) and "://" not in scheduler \
-        and scheduler.lower() in ("none", "local") else scheduler
+    mode = scheduler
+    if isinstance(scheduler, str) and scheduler.lower() in ("none", "local"):
+        mode = scheduler.lower()
     try:
         if client is not None:
             from . import _dask
