@@ -186,9 +186,11 @@ def test_command_line_json_summary_progress_and_exit_codes(few, tmp_path):
     documents.validate(doc)
     assert doc["kind"] == "batch" and doc["counts"]["parts"] == 6 and doc["status"] == "complete"
     assert doc["counts"]["grasps"] == batch.read_table(out, "grasps").num_rows
+    assert "analysing" in res.stderr  # the progress bar
     # resumed: nothing left to do, same answer
-    res = runner.invoke(main, ["batch", *good, "--out", out, "--top", "2", "--json"])
+    res = runner.invoke(main, ["batch", *good, "--out", out, "--top", "2", "--json", "-q"])
     assert res.exit_code == 0 and json.loads(res.stdout)["skipped"] == 1
+    assert res.stderr == ""
     # other options into the same directory: a usage error, no traceback
     res = runner.invoke(main, ["batch", *good, "--out", out, "--top", "3"])
     assert res.exit_code == 2 and "other options" in res.stderr and "Traceback" not in res.stderr
