@@ -26,19 +26,23 @@ Every way of running does the same work per part (parse the WKB, analyse):
 * ``batch here``: :func:`convexrope.batch.run` in this process
   (``scheduler="none"``): the single loop plus building the rows and
   writing Parquet; its excess over ``single`` is the per-part overhead;
-* ``Pool(w)``: ``multiprocessing.Pool`` (spawn) mapping the loop over the
-  same chunks, results returned as small tuples (nothing written);
+* ``Pool(w)``: ``multiprocessing.Pool`` (spawn, started and warmed before
+  the clock starts) mapping the loop over the same chunks, results returned
+  as small tuples (nothing written);
 * ``dask w``: :func:`convexrope.batch.run` on a ``LocalCluster`` of ``w``
   single-threaded worker processes, started and warmed before the clock
   starts (its start is reported apart).
 
 Numba compilation is excluded everywhere (every process warms first).
-The machine is shared: the load average at start and end is printed.
+The machine is shared: every way of running is timed ``--repeat`` times,
+interleaved, and the best time kept; the load average at start and end is
+printed.
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import multiprocessing as mp
 import os
 import platform
@@ -127,38 +131,51 @@ def load() -> str:
         return "?"
 
 
-def run_workload(name, table, wkbs, top, do_grasps, chunk, clients, tmp, rows):
+def run_workload(name, table, wkbs, top, do_grasps, chunk, clients, pools, tmp, rows,
+                 repeat):
+    """Every way of running, interleaved ``repeat`` times; the best time of each."""
     n = len(wkbs)
-    log(f"[{name}] single process, {n} parts")
     vs = [cio.parse(b, "wkb")[0].vertices for b in wkbs]
-    t_api, _ = timed(lambda: [(grasps(ropes(v), top=top).total if do_grasps else ropes(v).n)
-                              for v in vs])
-    t_single, ref = timed(lambda: work(wkbs, top, do_grasps))
-    log(f"[{name}] batch in this process")
-    kw = {"top": top, "grasps": do_grasps, "chunk_size": chunk}
-    out = tmp / f"{name}-here"
-    t_here, rep = timed(lambda: batch.run([table], out, scheduler="none", **kw))
-    assert rep.parts == n and rep.errors == 0
-    res = {"single": t_single, "api": t_api, "batch here": t_here}
+    ref = work(wkbs, top, do_grasps)
+    kw = {"top": top, "grasps": do_grasps, "chunk_size": chunk, "overwrite": True}
     chunks = [wkbs[s:s + chunk] for s in range(0, n, chunk)]
-    ctx = mp.get_context("spawn")
-    for w in (1, 2):
-        log(f"[{name}] Pool({w})")
-        with ctx.Pool(w) as pool:
-            pool.map(_warm, range(w * 2))
-            t, got = timed(lambda pool=pool: pool.map(
-                _pool_task, [(c, top, do_grasps) for c in chunks], chunksize=1))
-        assert [x for c in got for x in c] == ref
-        res[f"Pool({w})"] = t
-    for w, client in clients.items():
-        log(f"[{name}] dask {w} worker(s)")
-        out = tmp / f"{name}-dask{w}"
-        t, rep = timed(lambda client=client, out=out: batch.run([table], out, client=client,
-                                                               **kw))
+
+    def api():
+        for v in vs:
+            r = ropes(v)
+            if do_grasps:
+                grasps(r, top=top)
+
+    def here():
+        rep = batch.run([table], tmp / f"{name}-here", scheduler="none", **kw)
         assert rep.parts == n and rep.errors == 0
-        res[f"dask {w}"] = t
-    shutil.rmtree(tmp / f"{name}-here", ignore_errors=True)
+
+    def pool_run(pool):
+        got = pool.map(_pool_task, [(c, top, do_grasps) for c in chunks], chunksize=1)
+        assert [x for c in got for x in c] == ref
+
+    def dask_run(client, w):
+        rep = batch.run([table], tmp / f"{name}-dask{w}", client=client, **kw)
+        assert rep.parts == n and rep.errors == 0
+
+    ways = {"api": api, "single": lambda: work(wkbs, top, do_grasps), "batch here": here}
+    for w, pool in pools.items():
+        ways[f"Pool({w})"] = lambda pool=pool: pool_run(pool)
+    for w, client in clients.items():
+        ways[f"dask {w}"] = lambda client=client, w=w: dask_run(client, w)
+    res, cpu = {}, {}
+    for k in range(repeat):
+        for way, fn in ways.items():
+            log(f"[{name}] {way}, {n} parts, round {k + 1} of {repeat}")
+            c0 = time.process_time()
+            t, _ = timed(fn)
+            res[way] = min(res.get(way, math.inf), t)
+            if way in ("api", "single", "batch here"):  # this process's CPU time
+                cpu[way] = min(cpu.get(way, math.inf), time.process_time() - c0)
+    for d in tmp.glob(f"{name}-*"):
+        shutil.rmtree(d, ignore_errors=True)
     per = {k: v / n * 1e3 for k, v in res.items()}
+    per.update({f"cpu {k}": v / n * 1e3 for k, v in cpu.items()})
     rows.append((name, n, res, per))
     return res
 
@@ -176,6 +193,8 @@ def main() -> None:
     ap.add_argument("--top", type=int, default=10)
     ap.add_argument("--chunk", type=int, default=256)
     ap.add_argument("--seed", type=int, default=2026)
+    ap.add_argument("--repeat", type=int, default=3,
+                    help="rounds of every way of running (interleaved; best time kept)")
     a = ap.parse_args()
 
     import dask
@@ -202,9 +221,18 @@ def main() -> None:
             cl_start[w] = time.perf_counter() - t0
             clients[w] = c
             stack.append((c, lc))
+        ctx = mp.get_context("spawn")
+        pools = {w: ctx.Pool(w) for w in (1, 2)}
+        for w, pool in pools.items():
+            pool.map(_warm, range(w * 2))
         rows = []
-        run_workload("ropes", t_small, all_wkb[:a.n], a.top, False, a.chunk, clients, tmp, rows)
-        run_workload("grasps", t_g, read_wkb(t_g), a.top, True, a.chunk, clients, tmp, rows)
+        run_workload("ropes", t_small, all_wkb[:a.n], a.top, False, a.chunk, clients, pools,
+                     tmp, rows, a.repeat)
+        run_workload("grasps", t_g, read_wkb(t_g), a.top, True, a.chunk, clients, pools, tmp,
+                     rows, a.repeat)
+        for pool in pools.values():
+            pool.close()
+            pool.join()
         for c, lc in stack:
             c.close()
             lc.close()
@@ -230,7 +258,8 @@ def main() -> None:
           f"convexrope {convexrope.__version__}; load average at start {start_load}, at end "
           f"{load()}")
     print(f"- Command: `python benchmarks/bench_batch.py --n {a.n} --grasp-n {a.grasp_n} "
-          f"--big {a.big} --big-grasp {a.big_grasp} --top {a.top} --chunk {a.chunk}`")
+          f"--big {a.big} --big-grasp {a.big_grasp} --top {a.top} --chunk {a.chunk} "
+          f"--repeat {a.repeat}`; times: the best of {a.repeat} interleaved rounds")
     print(f"- Parts: {a.min_v}-{a.max_v} vertices (mean {mean_v:.0f}); grasps workload "
           f"top={a.top}; partitions of {a.chunk} rows; local cluster start and warm-up: "
           + ", ".join(f"{w} worker{'s' if w > 1 else ''} {t:.1f} s"
@@ -253,6 +282,14 @@ def main() -> None:
               f"{per['dask 1'] - per['Pool(1)']:.3f} |")
     print("\n`api`: the analysis calls alone (polygons parsed beforehand); `single`: with the "
           "WKB parse.\n")
+    print("CPU time of this process (insensitive to other work on the machine), ms per part:\n")
+    print("| workload | api | single | batch here | overhead (batch here - single) |")
+    print("|:---|---:|---:|---:|---:|")
+    for name, _n, _res, per in rows:
+        print(f"| {name} | {per['cpu api']:.3f} | {per['cpu single']:.3f} | "
+              f"{per['cpu batch here']:.3f} | "
+              f"{per['cpu batch here'] - per['cpu single']:.3f} |")
+    print()
     if big:
         print("## End to end (`batch.run` default engine: a local cluster, its start "
               "included)\n")
