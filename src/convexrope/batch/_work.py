@@ -107,7 +107,8 @@ class BatchOptions:
             "gripper": documents.gripper_record(self.gripper),
             "angle_tol": self.angle_tol, "kinds": list(self.kinds), "top": self.top,
             "grasps": self.grasps, "vertices": self.vertices, "validate": self.validate,
-            "tolerance": self.tolerance, "scale": str(self.scale), "flip_y": self.flip_y,
+            "tolerance": self.tolerance, "scale": cio.parse_scale(self.scale),
+            "flip_y": self.flip_y,
             "format": self.format, "geometry_column": self.geometry_column,
             "id_column": self.id_column, "chunk_size": int(self.chunk_size),
         })
@@ -269,8 +270,11 @@ def _table_rows(opts: BatchOptions, seg: Segment) -> list[PartOutcome]:
         label = f"{path}: row {row}"
         props = {"row": row}
         if ids is not None:
-            props[opts.id_column] = ids[k]
-            label += f" ({opts.id_column} {ids[k]!r})"
+            v = ids[k]
+            if not (v is None or isinstance(v, (str, int, float, bool))):
+                v = str(v)  # a date, a decimal: kept as its text
+            props[opts.id_column] = v
+            label += f" ({opts.id_column} {v!r})"
         t1 = time.perf_counter()
         wkb = geoms[k] if k < len(geoms) else None
         try:
