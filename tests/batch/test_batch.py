@@ -26,7 +26,7 @@ from convexrope.batch._inputs import Source, partitions  # noqa: E402
 
 @pytest.fixture
 def few(tmp_path):
-    """Six small parts in three formats and one corrupt file."""
+    """Six small parts in three formats, one corrupt file and a README."""
     rng = np.random.default_rng(7)
     d = tmp_path / "in"
     d.mkdir()
@@ -35,6 +35,7 @@ def few(tmp_path):
         fmt = ("xy", "wkt", "geojson")[k % 3]
         (d / f"p{k}.{fmt}").write_bytes(cio.dumps([v], fmt))
     (d / "zz_bad.wkt").write_text("POLYGON ((")
+    (d / "README.md").write_text("not a part: a directory's other files are skipped")
     return d, polys
 
 
@@ -197,7 +198,7 @@ def test_command_line_json_summary_progress_and_exit_codes(few, tmp_path):
     # a corrupt input: its error row is written, exit code 1, text summary
     res = runner.invoke(main, ["batch", str(d), "--out", str(tmp_path / "o2"), "--top", "2"])
     assert res.exit_code == 1
-    assert "complete: 7 parts (1 errors)" in res.stdout
+    assert "complete: 7 parts (1 error), " in res.stdout
     assert "1 of 7 parts failed" in res.stderr
     res = runner.invoke(main, ["batch", str(d), "--out", str(tmp_path / "o3"), "--top", "0"])
     assert res.exit_code == 2

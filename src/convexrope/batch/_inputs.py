@@ -4,7 +4,8 @@ with a geometry column, as one numbered stream of items cut into partitions.
 An *item* is one input unit: a file (which may hold several polygons, or a
 mesh or an image with several sections or contours) or one row of a table.
 Items are numbered from 0 in input order: the arguments in the order given,
-a directory's files sorted by path (recursively), a glob's matches sorted,
+a directory's part files (:func:`known` extensions) sorted by path,
+recursively, a glob's matches sorted (whatever their extension),
 a table's rows in storage order.  Partition ``k`` holds items
 ``[k * chunk_size, (k + 1) * chunk_size)``: the numbering depends only on the
 inputs and the chunk size, which is what lets a rerun skip the partitions
@@ -26,7 +27,7 @@ from ..errors import ConvexRopeError, require
 
 __all__ = [
     "IMAGE_EXTENSIONS", "MESH_EXTENSIONS", "TABLE_EXTENSIONS", "Segment", "Source",
-    "expand", "kind_of", "partitions", "table_geometries", "table_rows",
+    "expand", "kind_of", "known", "partitions", "table_geometries", "table_rows",
 ]
 
 #: Files analysed as meshes (:func:`convexrope.parts.mesh.analyse_mesh`).
@@ -79,15 +80,28 @@ def kind_of(path: str) -> str:
     return "polygons"
 
 
+def known(path: str) -> bool:
+    """Whether ``path`` has the extension of a part a batch reads (a 2D
+    format of :mod:`convexrope.io`, a mesh, an image or a table).
+
+    >>> known("a/b.dxf"), known("a/README.md")
+    (True, False)
+    """
+    from ..io.formats import by_extension
+
+    return kind_of(path) != "polygons" or by_extension(path) is not None
+
+
 def _walk(top: str) -> Iterator[str]:
-    """The files under ``top``, sorted by path, hidden ones skipped."""
+    """The part files under ``top`` (:func:`known` extensions), sorted by
+    path, hidden ones skipped."""
     entries = sorted(os.scandir(top), key=lambda e: e.name)
     for e in entries:
         if e.name.startswith("."):
             continue
         if e.is_dir(follow_symlinks=True):
             yield from _walk(e.path)
-        elif e.is_file(follow_symlinks=True):
+        elif e.is_file(follow_symlinks=True) and known(e.path):
             yield e.path
 
 

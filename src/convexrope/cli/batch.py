@@ -111,14 +111,18 @@ def _run(inputs, grip, as_json, indent, out, no_grasps, vertices, chunk_size, sc
             click.echo(documents.dumps(doc, indent))
         else:
             c = doc["counts"]
-            click.echo(f"{rep.status}: {c['parts']} parts ({c['errors']} errors), "
-                       f"{c['grasps']} grasps from {rep.items} items in {rep.partitions} "
-                       f"partitions ({rep.written} written, {rep.skipped} already there) "
-                       f"in {rep.seconds:.1f} s on {rep.workers} worker"
-                       f"{'s' if rep.workers != 1 else ''} ({rep.engine}) -> {rep.out}")
+            click.echo(f"{rep.status}: {_n(c['parts'], 'part')} ({_n(c['errors'], 'error')}), "
+                       f"{_n(c['grasps'], 'grasp')} from {_n(rep.items, 'item')} in "
+                       f"{_n(rep.partitions, 'partition')} ({rep.written} written, "
+                       f"{rep.skipped} already there) in {rep.seconds:.1f} s on "
+                       f"{_n(rep.workers, 'worker')} ({rep.engine}) -> {rep.out}")
         if rep.errors:
             common.error(f"{rep.errors} of {rep.parts} parts failed: the rows of status "
                          f"'error' in {rep.out}/parts name them")
+
+
+def _n(k: int, word: str) -> str:
+    return f"{k} {word}{'' if k == 1 else 's'}"
 
 
 def _mismatch():
