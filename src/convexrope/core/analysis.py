@@ -14,18 +14,23 @@ import numpy as np
 from ..config import PARALLEL_MIN_N
 from ..errors import InvalidPolygonError
 from . import _assemble as A
+from . import raycast
 from .consistency import ring_fault
+from .raycast import shoot_all_fast
 from .result import STAT_NAMES, Ropes, Shadow, _ro
 from .rope_pass import N_STATS, rope_pass
 from .shooting import shoot_all
 from .validate import Prepared, _intersection_message, prepare, simplicity_fault
+
+#: The engines :func:`ropes` offers.
+ENGINES = ("fast", "paper")
 
 
 def _stats_dict(a: np.ndarray) -> dict:
     return {name: int(a[k]) for k, name in enumerate(STAT_NAMES)}
 
 
-def ropes(vertices, *, validate: bool = True) -> Ropes:
+def ropes(vertices, *, validate: bool = True, engine: str = "fast") -> Ropes:
     """Convex ropes, external visibility and shadows of a simple polygon.
 
     Parameters
@@ -43,6 +48,14 @@ def ropes(vertices, *, validate: bool = True) -> Ropes:
         once, the hull is the vertices' convex hull;
         :mod:`convexrope.core.consistency`), so a ring that cannot be simple
         raises instead of giving a meaningless answer.
+
+    engine : {"fast", "paper"}, default "fast"
+        ``"paper"`` runs the paper's algorithm as printed (Sec. V-VI; the
+        work counters in ``stats`` count its predicate calls) with shadows by
+        the pocket chain scan; ``"fast"`` finds the same shadows by exact
+        ray shooting over a box tree of the edges
+        (:mod:`convexrope.core.raycast`).  Both give identical results
+        (``docs/algorithm.md``).
 
     Returns
     -------
@@ -65,13 +78,15 @@ def ropes(vertices, *, validate: bool = True) -> Ropes:
     >>> float(r.ccw_shadow.clearance[3])
     0.0
     """
+    if engine not in ENGINES:
+        raise ValueError(f"engine must be one of {', '.join(map(repr, ENGINES))}, got {engine!r}")
     prep = prepare(vertices, validate=False)
     fault = None
     if validate and prep.n >= PARALLEL_MIN_N:
         # the exact simplicity sweep runs on the second core meanwhile
         fut = _Beside(simplicity_fault, prep)
         try:
-            result = _analyse(prep, threads=False)
+            result = _analyse(prep, threads=False, engine=engine)
         except ValueError:
             result = None
         fault = fut.result()
@@ -81,7 +96,7 @@ def ropes(vertices, *, validate: bool = True) -> Ropes:
         result = None
         if fault is None:
             try:
-                result = _analyse(prep, certify=not validate)
+                result = _analyse(prep, certify=not validate, engine=engine)
             except InvalidPolygonError:
                 raise
             except ValueError as exc:  # raised by the kernels on non-simple input
@@ -139,7 +154,8 @@ def _pair(f, args_a, args_b, threads):
     return ra, fut.result()
 
 
-def _analyse(prep: Prepared, threads: bool | None = None, certify: bool = False) -> Ropes:
+def _analyse(prep: Prepared, threads: bool | None = None, certify: bool = False,
+             engine: str = "fast") -> Ropes:
     """The passes on a prepared polygon.  With ``certify`` (the ring was not
     swept for simplicity) the rope pass's hull and the boundary's winding are
     checked first (:mod:`convexrope.core.consistency`)."""
@@ -165,13 +181,18 @@ def _analyse(prep: Prepared, threads: bool | None = None, certify: bool = False)
                 "that meet)"
             )
     ccw, cw, vis, js = A.contacts(prep.x, prep.y, src_p, src_q)
-    jq = (n - js) % n
-    (kind_c, idx_c), (kind_w, idx_w) = _pair(
-        shoot_all,
-        (prep.x, prep.y, js, ccw[js], cw[js], st_sh),
-        (prep.xq, prep.yq, jq, (n - cw[js]) % n, (n - ccw[js]) % n, st_sh2),
-        threads,
-    )
+    if engine == "paper":
+        jq = (n - js) % n
+        (kind_c, idx_c), (kind_w, idx_w) = _pair(
+            shoot_all,
+            (prep.x, prep.y, js, ccw[js], cw[js], st_sh),
+            (prep.xq, prep.yq, jq, (n - cw[js]) % n, (n - ccw[js]) % n, st_sh2),
+            threads,
+        )
+    else:
+        kind_c, idx_c, kind_w, idx_w = shoot_all_fast(
+            prep.x, prep.y, prep.xq, prep.yq, js, ccw[js], cw[js], raycast.LOCAL, st_sh
+        )
     P = prep.points
     (
         visible, ccw_source, cw_source, raw_ccw, raw_cw, arc0, arc1,

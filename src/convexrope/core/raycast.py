@@ -1,0 +1,454 @@
+"""Exact ray shooting over a static box hierarchy of the polygon's edges.
+
+The fast engine's shadow step (``ropes(..., engine="fast")``, the default).
+:func:`convexrope.core.shooting.shoot` proves that the shadow ray of a
+contact first meets the polygon on one pocket chain; that chain is part of
+the boundary, so the first hit of the ray with the *whole* boundary (the two
+edges at the contact left out) is the same hit.  This module finds that hit
+without walking the chain:
+
+* :func:`build_tree` bounds runs of :data:`LEAF` consecutive edges by boxes
+  and pairs them bottom-up into a complete binary tree (an implicit heap;
+  O(n) time, no sorting: consecutive edges of a polygon are near each other).
+* :func:`first_hit` walks the tree front to back along the ray.  A node is
+  skipped when its box lies wholly on one side of the ray's line, wholly
+  behind the origin, or wholly beyond the best hit found so far.  Those three
+  tests are floating-point, but only ever *keep* too much: each compares a
+  computed value with a margin far larger than its rounding error (a relative
+  ``2**-40`` of the operands' magnitudes), so an edge the ray meets is never
+  skipped.  Every decision about a hit, whether it exists and which of two
+  comes first, is the exact predicate of :mod:`convexrope.core.shooting`
+  (:func:`~convexrope.core.shooting.before`), so the answer is exactly the
+  one of the chain scan.  The margins cost speed only, never exactness.
+
+The "beyond the best hit" bound uses projections onto the ray direction:
+a hit inside edge ``(a, b)`` projects between ``a`` and ``b``, so the larger
+of their two projections bounds it from above without any division.
+
+Kernels take arrays and never validate.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..config import jit
+from .predicates import cross_xy, dot_xy, orient_xy
+from .rope_pass import STAT_POCKET
+from .shooting import before, in_open_arc, scan_ray
+
+#: Edges per leaf of the box tree.
+LEAF = 4
+
+#: Pocket chains of at most this many edges are scanned, not searched.
+LOCAL = 48
+
+# relative margin of the floating-point box tests (see the module docstring)
+_MARGIN = 2.0**-40
+# absolute widening of the boxes (coordinates are scaled below 1 in magnitude)
+_ABS = 2.0**-44
+# widening of a box in the ray test, far above the test's own rounding
+_EXPAND = 2.0**-40
+
+
+@jit
+def _leaf_frame(x, y, a, b):
+    """Axis of a leaf's box: the unit direction from vertex ``a`` to the
+    vertex of ``a + 1 .. b`` farthest from it."""
+    ax = x[a]
+    ay = y[a]
+    ux = 1.0
+    uy = 0.0
+    best = 0.0
+    for v in range(a + 1, b + 1):
+        ex = x[v] - ax
+        ey = y[v] - ay
+        d = ex * ex + ey * ey
+        if d > best:
+            best = d
+            ux = ex
+            uy = ey
+    ln = np.sqrt(ux * ux + uy * uy)
+    return ux / ln, uy / ln
+
+
+@jit(nogil=True)
+def build_tree(x, y):
+    """Oriented boxes of the implicit binary tree over the edges of the
+    internal polygon ``x, y`` (length n + 1, ``x[n]`` a copy of vertex 0).
+
+    Returns ``box`` of shape ``(2 M, 6)``: row ``k`` is ``(ux, uy, a0, a1,
+    b0, b1)``, the box ``{p : a0 <= p.u <= a1, b0 <= p.u' <= b1}`` with the
+    unit axis ``u = (ux, uy)`` and ``u' = (-uy, ux)``.  Node ``k >= 1`` has
+    children ``2k`` and ``2k + 1``; leaf ``M + t`` holds the edges ``LEAF t``
+    ... ``LEAF t + LEAF - 1``; empty leaves have ``a0 > a1`` (never entered).
+    A leaf's axis follows its edges (thin boxes around long thin features,
+    where boxes along the coordinate axes would be fat); a node takes the
+    axis of its wider child and bounds the children's corners.
+    """
+    n = x.shape[0] - 1
+    m = (n + LEAF - 1) // LEAF
+    M = 1
+    while M < m:
+        M *= 2
+    box = np.empty((2 * M, 6))
+    for t in range(M):
+        k = M + t
+        box[k, 0] = 1.0
+        box[k, 1] = 0.0
+        if t >= m:
+            box[k, 2] = np.inf
+            box[k, 3] = -np.inf
+            box[k, 4] = np.inf
+            box[k, 5] = -np.inf
+            continue
+        a = t * LEAF
+        b = min(a + LEAF, n)
+        ux, uy = _leaf_frame(x, y, a, b)
+        a0 = np.inf
+        a1 = -np.inf
+        b0 = np.inf
+        b1 = -np.inf
+        for v in range(a, b + 1):
+            pa = x[v] * ux + y[v] * uy
+            pb = y[v] * ux - x[v] * uy
+            a0 = min(a0, pa)
+            a1 = max(a1, pa)
+            b0 = min(b0, pb)
+            b1 = max(b1, pb)
+        box[k, 0] = ux
+        box[k, 1] = uy
+        box[k, 2] = a0 - _ABS
+        box[k, 3] = a1 + _ABS
+        box[k, 4] = b0 - _ABS
+        box[k, 5] = b1 + _ABS
+    for k in range(M - 1, 0, -1):
+        c = 2 * k
+        wl = box[c, 3] - box[c, 2]
+        wr = box[c + 1, 3] - box[c + 1, 2]
+        if not wl >= 0.0:
+            wl = -1.0
+        if not wr >= 0.0:
+            wr = -1.0
+        w = c if wl >= wr else c + 1
+        ux = box[w, 0]
+        uy = box[w, 1]
+        a0 = np.inf
+        a1 = -np.inf
+        b0 = np.inf
+        b1 = -np.inf
+        for ch in range(c, c + 2):
+            if not box[ch, 2] <= box[ch, 3]:
+                continue
+            vx = box[ch, 0]
+            vy = box[ch, 1]
+            for ca in range(2):
+                pa = box[ch, 2 + ca]
+                for cb in range(2):
+                    pb = box[ch, 4 + cb]
+                    # corner pa v + pb v'
+                    px = pa * vx - pb * vy
+                    py = pa * vy + pb * vx
+                    qa = px * ux + py * uy
+                    qb = py * ux - px * uy
+                    a0 = min(a0, qa)
+                    a1 = max(a1, qa)
+                    b0 = min(b0, qb)
+                    b1 = max(b1, qb)
+        # the corners were rebuilt in floats: widen by their rounding
+        a0 -= _ABS
+        b0 -= _ABS
+        a1 += _ABS
+        b1 += _ABS
+        box[k, 0] = ux
+        box[k, 1] = uy
+        box[k, 2] = a0
+        box[k, 3] = a1
+        box[k, 4] = b0
+        box[k, 5] = b1
+    return box
+
+
+@jit
+def _box_near(box, k, ox, oy, dx, dy, bound):
+    """Where the ray ``o + t d``, ``t >= 0``, enters the box of node ``k``
+    (``t``, at least 0), or ``inf`` when the box can be skipped: the ray
+    misses it, or enters it beyond ``t = bound``.  The box is widened by
+    ``_EXPAND`` first, far more than the rounding of this test, so an
+    entered box is never skipped (module docstring)."""
+    a0 = box[k, 2]
+    a1 = box[k, 3]
+    if not a0 <= a1:
+        return np.inf
+    ux = box[k, 0]
+    uy = box[k, 1]
+    # the ray in the box frame: A(t) = oa + t da, B(t) = ob + t db
+    oa = ox * ux + oy * uy
+    ob = oy * ux - ox * uy
+    da = dx * ux + dy * uy
+    db = dy * ux - dx * uy
+    t0 = 0.0
+    t1 = bound
+    lo = a0 - _EXPAND
+    hi = a1 + _EXPAND
+    if da == 0.0:
+        if oa < lo or oa > hi:
+            return np.inf
+    else:
+        ta = (lo - oa) / da
+        tb = (hi - oa) / da
+        if ta > tb:
+            ta, tb = tb, ta
+        if ta > t0:
+            t0 = ta
+        if tb < t1:
+            t1 = tb
+    lo = box[k, 4] - _EXPAND
+    hi = box[k, 5] + _EXPAND
+    if db == 0.0:
+        if ob < lo or ob > hi:
+            return np.inf
+    else:
+        ta = (lo - ob) / db
+        tb = (hi - ob) / db
+        if ta > tb:
+            ta, tb = tb, ta
+        if ta > t0:
+            t0 = ta
+        if tb < t1:
+            t1 = tb
+    if t0 > t1:
+        return np.inf
+    return t0
+
+
+@jit
+def _hit_bound(ox, oy, dx, dy, dd, dl, kind, ax, ay, bx, by):
+    """An upper bound, safe against rounding, of the ray parameter ``t`` of
+    a hit (``o + t d``): vertex ``a`` (kind 2) or the crossing of edge
+    ``(a, b)`` (kind 3).  A crossing lies between the projections of ``a``
+    and ``b`` on ``d``; where the quotient ``cross(a - o, e) / cross(d, e)``
+    (``e = b - a``) is well conditioned, its error bound gives a tighter
+    value (long edges crossed near one end)."""
+    pa = dx * (ax - ox) + dy * (ay - oy)
+    if kind == 3:
+        pb = dx * (bx - ox) + dy * (by - oy)
+        if pb > pa:
+            pa = pb
+    t = pa / dd * (1.0 + _MARGIN) + _MARGIN / dl
+    if kind == 3:
+        ex = bx - ax
+        ey = by - ay
+        wx = ax - ox
+        wy = ay - oy
+        n1 = wx * ey
+        n2 = wy * ex
+        d1 = dx * ey
+        d2 = dy * ex
+        num = abs(n1 - n2)
+        den = abs(d1 - d2)
+        # rounding of the differences and products: a few units in the
+        # last place of the terms' magnitudes; 2**-40 covers it many times
+        en = (abs(n1) + abs(n2)) * _MARGIN
+        ed = (abs(d1) + abs(d2)) * _MARGIN
+        if den > 2.0 * ed:
+            tq = (num + en) / (den - ed) * (1.0 + _MARGIN)
+            if tq < t:
+                t = tq
+    return t
+
+
+@jit(nogil=True)
+def first_hit(x, y, box, stack, ox, oy, dx, dy, skip_a, skip_b):
+    """First hit, strictly beyond ``o``, of the ray from ``o`` in direction
+    ``d`` with the polygon's edges other than ``skip_a`` and ``skip_b``.
+
+    Returns ``(kind, index, examined)`` as
+    :func:`convexrope.core.shooting.scan_ray`: kind 0 no hit, 2 the first
+    hit is vertex ``index``, 3 it is interior to edge ``(index, index + 1)``;
+    ``examined`` counts the edges looked at.  ``stack`` is scratch space of
+    at least ``2 log2(M) + 2`` entries.  A vertex is tested as the start of
+    its outgoing edge, so a vertex whose outgoing edge is skipped is never
+    reported; the shadow step skips the two edges at the contact, whose far
+    ends the ray cannot meet (its direction is strictly inside the exterior
+    wedge there).
+    """
+    n = x.shape[0] - 1
+    M = box.shape[0] // 2
+    qx = ox - dx  # a point behind o: the ray is o + t (o - q), t > 0
+    qy = oy - dy
+    best_kind = 0
+    best = -1
+    bax = 0.0
+    bay = 0.0
+    bbx = 0.0
+    bby = 0.0
+    bound = np.inf
+    dd = dx * dx + dy * dy
+    dl = abs(dx) + abs(dy)
+    examined = 0
+    sp = 0
+    stack[0] = 1
+    sp = 1
+    if _box_near(box, 1, ox, oy, dx, dy, bound) == np.inf:
+        sp = 0
+    while sp > 0:
+        sp -= 1
+        k = stack[sp]
+        # re-check against the bound found since the node was pushed
+        if _box_near(box, k, ox, oy, dx, dy, bound) == np.inf:
+            continue
+        if k >= M:
+            a0 = (k - M) * LEAF
+            a1 = min(a0 + LEAF, n)
+            for a in range(a0, a1):
+                if a == skip_a or a == skip_b:
+                    continue
+                examined += 1
+                b = a + 1
+                ax = x[a]
+                ay = y[a]
+                bx = x[b]
+                by = y[b]
+                oa = cross_xy(qx, qy, ox, oy, ox, oy, ax, ay)
+                kind = 0
+                if oa == 0:
+                    if dot_xy(ox, oy, ax, ay, qx, qy, ox, oy) > 0:
+                        kind = 2
+                else:
+                    ob = cross_xy(qx, qy, ox, oy, ox, oy, bx, by)
+                    if oa != ob and ob != 0:
+                        if orient_xy(ax, ay, bx, by, ox, oy) * cross_xy(
+                            ax, ay, bx, by, qx, qy, ox, oy
+                        ) < 0:
+                            kind = 3
+                if kind != 0:
+                    if best_kind == 0 or before(
+                        ox, oy, kind, ax, ay, bx, by, best_kind, bax, bay, bbx, bby
+                    ):
+                        best_kind = kind
+                        best = a
+                        bax = ax
+                        bay = ay
+                        bbx = bx
+                        bby = by
+                        bound = _hit_bound(ox, oy, dx, dy, dd, dl, kind, ax, ay, bx, by)
+            continue
+        c = 2 * k
+        lc = _box_near(box, c, ox, oy, dx, dy, bound)
+        rc = _box_near(box, c + 1, ox, oy, dx, dy, bound)
+        # push the farther child first: the nearer one is walked first
+        if lc <= rc:
+            if rc != np.inf:
+                stack[sp] = c + 1
+                sp += 1
+            if lc != np.inf:
+                stack[sp] = c
+                sp += 1
+        else:
+            if lc != np.inf:
+                stack[sp] = c
+                sp += 1
+            if rc != np.inf:
+                stack[sp] = c + 1
+                sp += 1
+    if best_kind == 2:
+        best = best % n
+    return best_kind, best, examined
+
+
+@jit
+def _pocket(x, y, j, s, s2):
+    """The O(1) cases of :func:`convexrope.core.shooting.shoot`, or the
+    pocket chain to search.  Returns ``(kind, index, first, last)``: kind 1
+    (clearance 0), 0 (the ray escapes) or 2 (along the lid to ``s2``) with
+    ``first = last = -1``; or kind -1 and the chain ``first .. last`` whose
+    first hit is the shadow (the same branches as ``shoot``)."""
+    n = x.shape[0] - 1
+    jn = j + 1
+    jp = j - 1 if j > 0 else n - 1
+    jx = x[j]
+    jy = y[j]
+    sx = x[s]
+    sy = y[s]
+    if not in_open_arc(jx, jy, x[jp], y[jp], sx, sy, x[jn], y[jn]):
+        return 1, j, -1, -1
+    ab = cross_xy(jx, jy, sx, sy, jx, jy, x[s2], y[s2])
+    if ab < 0:
+        return 0, -1, -1, -1
+    if ab == 0:
+        return 2, s2 % n, -1, -1
+    if s % n != jp and in_open_arc(jx, jy, x[jp], y[jp], sx, sy, sx, sy):
+        return -1, -1, s, jp
+    if jn % n == s2 % n:  # pragma: no cover - guard, as in shoot
+        return 1, j, -1, -1
+    return -1, -1, jn, s2
+
+
+@jit(nogil=True)
+def shoot_all_fast(x, y, xq, yq, js, ss, s2s, local, stats):
+    """Both senses' shadows of the contacts ``js`` (internal numbering) with
+    CCW sources ``ss`` and CW sources ``s2s``, exactly as the paper engine's
+    two :func:`~convexrope.core.shooting.shoot_all` calls give them: the CCW
+    sense in internal numbering, the CW sense in the numbering of the
+    mirrored reversal ``xq, yq``.
+
+    A pocket chain of at most ``local`` edges (:data:`LOCAL`; -1: none) is scanned as the paper
+    engine does; a longer one is searched with :func:`first_hit` on one box
+    tree of the internal polygon, built on first need and shared by both
+    senses (the CW ray is mapped back to the internal polygon).
+
+    Returns ``(kind_ccw, index_ccw, kind_cw, index_cw)``.
+    """
+    n = x.shape[0] - 1
+    box = np.empty((0, 6))
+    stack = np.empty(2 * 64 + 4, np.int64)
+    m = js.shape[0]
+    kind_c = np.empty(m, np.int64)
+    idx_c = np.empty(m, np.int64)
+    kind_w = np.empty(m, np.int64)
+    idx_w = np.empty(m, np.int64)
+    examined = 0
+    for q in range(m):
+        t = js[q]
+        tp = t - 1 if t > 0 else n - 1
+        for sense in range(2):
+            if sense == 0:
+                px = x
+                py = y
+                u = t
+                s = ss[q]
+                s2 = s2s[q]
+            else:
+                # the CW sense on the mirrored reversal: vertex u there is
+                # internal vertex (n - u) % n, edge u internal edge (n - u - 1) % n
+                px = xq
+                py = yq
+                u = (n - t) % n
+                s = (n - s2s[q]) % n
+                s2 = (n - ss[q]) % n
+            k, i, first, last = _pocket(px, py, u, s, s2)
+            if k < 0:
+                if (last - first) % n <= local:
+                    k, i, e = scan_ray(px, py, px[u], py[u], px[s], py[s], px[u], py[u],
+                                       first, last)
+                else:
+                    if box.shape[0] == 0:
+                        box = build_tree(x, y)
+                    w = ss[q] if sense == 0 else s2s[q]
+                    k, i, e = first_hit(x, y, box, stack, x[t], y[t], x[t] - x[w],
+                                        y[t] - y[w], tp, t)
+                    if sense == 1:
+                        if k == 2:
+                            i = (n - i) % n
+                        elif k == 3:
+                            i = (n - i - 1) % n
+                examined += e
+            if sense == 0:
+                kind_c[q] = k
+                idx_c[q] = i
+            else:
+                kind_w[q] = k
+                idx_w[q] = i
+    stats[STAT_POCKET] += examined
+    return kind_c, idx_c, kind_w, idx_w

@@ -1,0 +1,101 @@
+"""The fast engine against the paper's: identical results on every generator.
+
+``ropes(P)`` (the fast engine) and ``ropes(P, engine="paper")`` must agree in
+every reported array, bit for bit (NaN where NaN), on every polygon the test
+generators make, the degenerate ones included (collinear runs, repeated
+directions, axis-aligned combs, spirals).  The fast engine scans short pocket
+chains as the paper engine does and searches long ones on its box tree; the
+second half of each test sets the threshold to -1, so that every shadow is
+found by the box tree (:mod:`convexrope.core.raycast`).
+"""
+
+from __future__ import annotations
+
+import random
+
+import numpy as np
+import polygons as G
+import pytest
+
+import convexrope
+from convexrope.core import raycast
+
+_FIELDS = ("hull", "hull_boundary", "visible", "ccw_source", "cw_source",
+           "raw_ccw_source", "raw_cw_source", "arc_start", "arc_end")
+
+
+def differences(pts) -> list[str]:
+    """Every field in which the two engines differ on ``pts``."""
+    a = convexrope.ropes(pts, engine="paper")
+    b = convexrope.ropes(pts)
+    out = [f for f in _FIELDS
+           if not np.array_equal(getattr(a, f), getattr(b, f), equal_nan=True)]
+    for sense in ("ccw", "cw"):
+        sa, sb = a.shadow(sense), b.shadow(sense)
+        out += [f"{sense}_shadow.{f}" for f in sa._fields
+                if not np.array_equal(getattr(sa, f), getattr(sb, f), equal_nan=True)]
+    return out
+
+
+GENERATORS = {
+    "star": lambda R: G.random_star(R, R.randint(3, 60)),
+    "star_float": lambda R: G.random_star(R, R.randint(3, 60), integer=False),
+    "two_opt": lambda R: G.two_opt(R, R.randint(3, 40)),
+    "space_partition": lambda R: G.space_partition(R, R.randint(3, 60)),
+    "grid_walk": lambda R: G.grid_walk(R, R.randint(4, 80)),
+    "degenerate": lambda R: G.degenerate(R, R.randint(4, 40)),
+    "near_degenerate": lambda R: G.near_degenerate(R, R.randint(4, 25)),
+    "paper": lambda R: G.paper_random(R),
+}
+
+FIXED = {
+    **{f"fixture_{k}": v for k, v in G.FIXTURES.items()},
+    **{f"comb_{t}_{f}": G.comb(t, f) for t in (1, 2, 5, 13) for f in (2, 3, 9, 40)},
+    **{f"rect_comb_{t}": G.rect_comb(t) for t in (1, 2, 7, 40)},
+    "rect_comb_thin": G.rect_comb(25, w=1, gap=1, h=9, base=1),
+    "gear": G.gear(),
+    "gear_big": G.gear(teeth_per_side=6, body=40, tooth=3, depth=5),
+}
+
+
+@pytest.fixture(params=["default", "tree_only"])
+def threshold(request, monkeypatch):
+    if request.param == "tree_only":
+        monkeypatch.setattr(raycast, "LOCAL", -1)
+    return request.param
+
+
+@pytest.mark.parametrize("gen", sorted(GENERATORS))
+def test_random_generators(gen, threshold):
+    bad = []
+    for k in range(120):
+        R = random.Random(f"engines-{gen}-{k}")
+        pts = G.reorient(R, GENERATORS[gen](R))
+        d = differences(pts)
+        if d:
+            bad.append((k, d))
+    assert bad == []
+
+
+@pytest.mark.parametrize("name", sorted(FIXED))
+def test_fixed_polygons(name, threshold):
+    rng = random.Random(name)
+    pts = FIXED[name]
+    for _ in range(3):  # the same polygon from other start vertices and orientations
+        assert differences(pts) == []
+        pts = G.reorient(rng, pts)
+
+
+@pytest.mark.parametrize("n", [300, 2000])
+def test_larger_polygons(n, threshold):
+    """Long pockets (the box tree's home ground with the default threshold):
+    stars with deep spikes and combs of many teeth."""
+    R = random.Random(n)
+    assert differences(G.random_star(R, n, integer=False)) == []
+    assert differences(G.comb(n // 6, n // 2)) == []
+    assert differences(G.rect_comb(n // 4)) == []
+
+
+def test_unknown_engine_is_refused():
+    with pytest.raises(ValueError, match="engine must be one of"):
+        convexrope.ropes([(0, 0), (1, 0), (0, 1)], engine="nope")
