@@ -82,7 +82,10 @@ def traced_peaks(write, monkeypatch, chunk: int = 512) -> list:
     out = []
     for n in (4 * chunk, 16 * chunk):
         r = convexrope.ropes(star(n, 5))
-        r.arc_angles  # noqa: B018 - computed once, before measuring
+        # the result derives these on first access: computed once, before measuring
+        for name in ("arc_angles", "arc_start", "arc_end", "raw_ccw_source",
+                     "raw_cw_source", "ccw_shadow", "cw_shadow"):
+            getattr(r, name)
         size = [0]
 
         def sink(text, size=size):

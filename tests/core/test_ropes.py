@@ -359,10 +359,10 @@ def test_check_ropes_catches_corruption():
     check_ropes(r, full=True)
     vis = np.flatnonzero(r.visible & ~np.isin(np.arange(r.n), r.hull_boundary))
     j = int(vis[0]) if vis.size else int(np.flatnonzero(r.visible)[1])
-    bad_src = r.ccw_source.copy()
-    bad_src[j] = (j + 2) % r.n
+    bad_src = r._sources.copy()  # the stored sources: (ccw, cw) rows
+    bad_src[0, j] = (j + 2) % r.n
     with pytest.raises(CertificateError):
-        check_ropes(dataclasses.replace(r, ccw_source=bad_src), full=True)
+        check_ropes(dataclasses.replace(r, _sources=bad_src), full=True)
     bad_hull = np.append(r.hull, r.hidden[:1]) if r.hidden.size else r.hull[:-1]
     with pytest.raises(CertificateError):
         check_ropes(dataclasses.replace(r, hull=bad_hull))

@@ -1,7 +1,7 @@
 """Kernels between the caller's polygon and the internal one (no validation).
 
 :func:`scan_input` and :func:`build_internal` serve the validation shell
-(:mod:`convexrope.core.validate`); :func:`contacts`, :func:`assemble` and
+(:mod:`convexrope.core.validate`); :func:`contacts`, :func:`compact` and
 :func:`hull_corners` map the passes' internal results back to the caller's
 numbering for :mod:`convexrope.core.analysis`.
 """
@@ -120,52 +120,51 @@ def contacts(x, y, src_p, src_q):
 
 
 @jit(nogil=True)
-def assemble(x, y, px, py, inv1, inv2, order, input_ccw, ccw, cw, vis, js,
-             kind_c, idx_c, kind_w, idx_w):
-    """Everything in the caller's numbering, from the internal results.
+def compact(order, input_ccw, ccw, cw, vis, js, kind_c, idx_c, kind_w, idx_w, itype):
+    """What the lean result stores, in the caller's numbering, from the
+    internal results (``kind_w``/``idx_w`` are the CW-sense shooting results
+    on the mirrored polygon, mapped back here).
 
-    ``kind_w``/``idx_w`` are the CW-sense shooting results on the mirrored
-    polygon; they are mapped back here.  Reported floats (unit vectors, hit
-    points, clearances) are computed on the internal, power-of-two scaled
-    coordinates ``x, y`` (no overflow or underflow) and scaled back by
-    ``inv1 * inv2`` in two exact steps; vertices are reported with the
-    caller's own coordinates ``px, py``.
+    Returns ``(visible, sources, partial, hit_kind, hit_edge)``:
+    ``sources`` (2, n) the CCW and CW sources of visible vertices (-1
+    elsewhere); ``partial`` (m, 3) rows ``(vertex, raw ccw, raw cw)`` for the
+    hidden vertices on which the paper's arrays hold a partial rope;
+    ``hit_kind`` (2, n) int8 the shooting kind (-1 hidden, 0 escapes, 1
+    clearance 0, 2 vertex, 3 inside an edge); ``hit_edge`` (2, n) the
+    reported shadow edge (the vertex for kind 2).  Indices have dtype
+    ``itype`` (int32 when n allows).  Floats are derived lazily by
+    :mod:`convexrope.core.result` from these.
     """
     n = order.shape[0]
     visible = np.zeros(n, np.bool_)
-    raw_ccw = np.full(n, -1, np.int64)
-    raw_cw = np.full(n, -1, np.int64)
+    sources = np.full((2, n), -1, itype)
+    hit_kind = np.full((2, n), -1, np.int8)
+    hit_edge = np.full((2, n), -1, itype)
+    m = 0
+    for t in range(n):
+        if not vis[t] and (ccw[t] >= 0 or cw[t] >= 0):
+            m += 1
+    partial = np.empty((m, 3), itype)
+    m = 0
     for t in range(n):
         c = order[t]
-        if ccw[t] >= 0:
-            raw_ccw[c] = order[ccw[t]]
-        if cw[t] >= 0:
-            raw_cw[c] = order[cw[t]]
-        visible[c] = vis[t]
-    ccw_source = np.full(n, -1, np.int64)
-    cw_source = np.full(n, -1, np.int64)
-    for c in range(n):
-        if visible[c]:
-            ccw_source[c] = raw_ccw[c]
-            cw_source[c] = raw_cw[c]
-    arc0 = np.full((n, 2), np.nan)
-    arc1 = np.full((n, 2), np.nan)
-    sh_edge = np.full((2, n), -1, np.int64)
-    sh_vertex = np.full((2, n), -1, np.int64)
-    sh_point = np.full((2, n, 2), np.nan)
-    sh_clear = np.full((2, n), np.nan)
+        if vis[t]:
+            visible[c] = True
+            sources[0, c] = order[ccw[t]]
+            sources[1, c] = order[cw[t]]
+        elif ccw[t] >= 0 or cw[t] >= 0:
+            partial[m, 0] = c
+            partial[m, 1] = order[ccw[t]] if ccw[t] >= 0 else -1
+            partial[m, 2] = order[cw[t]] if cw[t] >= 0 else -1
+            m += 1
     for q in range(js.shape[0]):
         t = js[q]
         c = order[t]
-        jx = x[t]
-        jy = y[t]
         for sense in range(2):
             if sense == 0:
-                src = ccw[t]
                 kind = kind_c[q]
                 idx = idx_c[q]
             else:
-                src = cw[t]
                 kind = kind_w[q]
                 idx = idx_w[q]
                 # mirrored polygon index -> internal index
@@ -175,62 +174,12 @@ def assemble(x, y, px, py, inv1, inv2, order, input_ccw, ccw, cw, vis, js,
                     idx = (n - idx - 1) % n
                 elif kind == 1:
                     idx = (t - 1) % n
-            dx = x[src] - jx
-            dy = y[src] - jy
-            ln = np.sqrt(dx * dx + dy * dy)
-            if ln == 0.0:  # only on untrusted non-simple input (validate=False)
-                ln = np.nan
-            if sense == 0:
-                arc0[c, 0] = dx / ln
-                arc0[c, 1] = dy / ln
-            else:
-                arc1[c, 0] = dx / ln
-                arc1[c, 1] = dy / ln
-            if kind == 0:
-                sh_clear[sense, c] = np.inf
-                continue
-            if kind == 1:
-                e = idx
-                sh_edge[sense, c] = order[e] if input_ccw else order[(e + 1) % n]
-                sh_point[sense, c, 0] = px[c]
-                sh_point[sense, c, 1] = py[c]
-                sh_clear[sense, c] = 0.0
-                continue
-            if kind == 2:
-                v = order[idx]
-                sh_edge[sense, c] = v
-                sh_vertex[sense, c] = v
-                sh_point[sense, c, 0] = px[v]
-                sh_point[sense, c, 1] = py[v]
-                hx = x[idx]
-                hy = y[idx]
-            else:
-                e = idx
-                e1 = (e + 1) % n
-                sh_edge[sense, c] = order[e] if input_ccw else order[e1]
-                # intersection of line (src, j) with edge (e, e1), in floats
-                sx = x[src]
-                sy = y[src]
-                ux = jx - sx
-                uy = jy - sy
-                oa = ux * (y[e] - sy) - uy * (x[e] - sx)
-                ob = ux * (y[e1] - sy) - uy * (x[e1] - sx)
-                tt = oa / (oa - ob)
-                if tt < 0.0:
-                    tt = 0.0
-                elif tt > 1.0:
-                    tt = 1.0
-                hx = x[e] + tt * (x[e1] - x[e])
-                hy = y[e] + tt * (y[e1] - y[e])
-                sh_point[sense, c, 0] = hx * inv1 * inv2
-                sh_point[sense, c, 1] = hy * inv1 * inv2
-            ddx = hx - jx
-            ddy = hy - jy
-            sh_clear[sense, c] = np.sqrt(ddx * ddx + ddy * ddy) * inv1 * inv2
-    return (
-        visible, ccw_source, cw_source, raw_ccw, raw_cw, arc0, arc1,
-        sh_edge, sh_vertex, sh_point, sh_clear,
-    )
+            hit_kind[sense, c] = kind
+            if kind == 1 or kind == 3:
+                hit_edge[sense, c] = order[idx] if input_ccw else order[(idx + 1) % n]
+            elif kind == 2:
+                hit_edge[sense, c] = order[idx]
+    return visible, sources, partial, hit_kind, hit_edge
 
 
 @jit(nogil=True)

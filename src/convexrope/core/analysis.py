@@ -17,7 +17,7 @@ from . import _assemble as A
 from . import raycast
 from .consistency import ring_fault
 from .raycast import shoot_all_fast
-from .result import STAT_NAMES, Ropes, Shadow, _ro
+from .result import STAT_NAMES, Ropes, _ro
 from .rope_pass import N_STATS, rope_pass
 from .shooting import shoot_all
 from .validate import Prepared, _intersection_message, prepare, simplicity_fault
@@ -193,20 +193,11 @@ def _analyse(prep: Prepared, threads: bool | None = None, certify: bool = False,
         kind_c, idx_c, kind_w, idx_w = shoot_all_fast(
             prep.x, prep.y, prep.xq, prep.yq, js, ccw[js], cw[js], raycast.LOCAL, st_sh
         )
-    P = prep.points
-    (
-        visible, ccw_source, cw_source, raw_ccw, raw_cw, arc0, arc1,
-        sh_edge, sh_vertex, sh_point, sh_clear,
-    ) = A.assemble(
-        prep.x, prep.y, np.ascontiguousarray(P[:, 0]), np.ascontiguousarray(P[:, 1]),
-        prep.inv[0], prep.inv[1], order, prep.input_ccw, ccw, cw, vis, js,
-        kind_c, idx_c, kind_w, idx_w,
+    itype = np.int32 if n < 2**31 - 1 else np.int64
+    visible, sources, partial, hit_kind, hit_edge = A.compact(
+        order, prep.input_ccw, ccw, cw, vis, js, kind_c, idx_c, kind_w, idx_w, itype
     )
-    hb = order[hull_p]
-    shadows = [
-        Shadow(_ro(sh_edge[k]), _ro(sh_vertex[k]), _ro(sh_point[k]), _ro(sh_clear[k]))
-        for k in range(2)
-    ]
+    hb = order[hull_p].astype(itype)
     st_sh += st_sh2
     stats = {"ccw": _stats_dict(st_ccw), "cw": _stats_dict(st_cw), "shadow": _stats_dict(st_sh)}
     return Ropes(
@@ -217,14 +208,11 @@ def _analyse(prep: Prepared, threads: bool | None = None, certify: bool = False,
         hull=_ro(hb[corner]),
         hull_boundary=_ro(hb),
         visible=_ro(visible),
-        ccw_source=_ro(ccw_source),
-        cw_source=_ro(cw_source),
-        raw_ccw_source=_ro(raw_ccw),
-        raw_cw_source=_ro(raw_cw),
-        arc_start=_ro(arc0),
-        arc_end=_ro(arc1),
-        ccw_shadow=shadows[0],
-        cw_shadow=shadows[1],
+        _sources=_ro(sources),
+        _partial=_ro(partial),
+        _hit_kind=_ro(hit_kind),
+        _hit_edge=_ro(hit_edge),
+        _inv=prep.inv,
         stats=stats,
         holes_ignored=prep.holes,
     )

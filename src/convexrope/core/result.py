@@ -60,7 +60,13 @@ class Ropes:  # noqa: PLR0904
 
     Every index is the caller's vertex number; every array is read-only.
     Hidden vertices have -1 sources, NaN arcs, -1 shadow edges and NaN
-    clearances.
+    clearances.  Index arrays are int32 (int64 from 2**31 vertices on).
+
+    The result is lean: it keeps the vertices, the sources, the visibility
+    and per sense and vertex what the shadow ray hit (a kind and an index);
+    everything else (arcs, hit points, clearances, the paper's raw arrays) is
+    derived from those on first access, with the same floating-point
+    operations the engine would use, and cached.
 
     Attributes
     ----------
@@ -73,21 +79,21 @@ class Ropes:  # noqa: PLR0904
     start : int
         The lexicographically smallest vertex (min x, then min y): vertex 0
         of the paper, where every rope starts.
-    hull : (h,) int64
+    hull : (h,) int
         Strict convex hull corners, CCW, starting at ``start``.
-    hull_boundary : (b,) int64
+    hull_boundary : (b,) int
         All vertices on the hull boundary (corners and vertices collinear on
         hull edges), CCW, starting at ``start``.
     visible : (n,) bool
         Externally visible vertices: some ray from the vertex reaches
         infinity without meeting the polygon anywhere else.
-    ccw_source, cw_source : (n,) int64
+    ccw_source, cw_source : (n,) int
         The vertex before ``j`` on the CCW (resp. CW) convex rope to ``j``
         (Sec. III); -1 for hidden vertices.  The rays from ``j`` toward them
         bound its free arc; with several vertices on a bounding ray, the
         nearest one.  ``ccw_source[start]`` is the hull vertex before
         ``start`` (the looped tree of Fig. 6).
-    raw_ccw_source, raw_cw_source : (n,) int64
+    raw_ccw_source, raw_cw_source : (n,) int
         The paper's source arrays as the algorithm leaves them, including
         the partial ropes it leaves on some hidden vertices.
     arc_start, arc_end : (n, 2) float64
@@ -118,16 +124,125 @@ class Ropes:  # noqa: PLR0904
     hull: np.ndarray
     hull_boundary: np.ndarray
     visible: np.ndarray
-    ccw_source: np.ndarray
-    cw_source: np.ndarray
-    raw_ccw_source: np.ndarray
-    raw_cw_source: np.ndarray
-    arc_start: np.ndarray
-    arc_end: np.ndarray
-    ccw_shadow: Shadow
-    cw_shadow: Shadow
+    _sources: np.ndarray = field(repr=False)  # (2, n): ccw, cw sources
+    _partial: np.ndarray = field(repr=False)  # (m, 3): hidden vertex, raw ccw, raw cw
+    _hit_kind: np.ndarray = field(repr=False)  # (2, n) int8: -1 hidden, 0..3 as shoot
+    _hit_edge: np.ndarray = field(repr=False)  # (2, n): reported edge (vertex for kind 2)
+    _inv: tuple = field(repr=False)  # caller coordinates = scaled ones * a * b (exact)
     stats: dict = field(repr=False)
     holes_ignored: int = 0
+
+    # -- stored and derived arrays ----------------------------------------
+    @property
+    def ccw_source(self) -> np.ndarray:
+        return self._sources[0]
+
+    @property
+    def cw_source(self) -> np.ndarray:
+        return self._sources[1]
+
+    def _raw(self, k: int) -> np.ndarray:
+        out = self._sources[k].copy()
+        p = self._partial
+        out[p[:, 0]] = p[:, 1 + k]
+        return _ro(out)
+
+    @functools.cached_property
+    def raw_ccw_source(self) -> np.ndarray:
+        return self._raw(0)
+
+    @functools.cached_property
+    def raw_cw_source(self) -> np.ndarray:
+        return self._raw(1)
+
+    @functools.cached_property
+    def _scaled(self) -> tuple:
+        """The vertices in the engine's power-of-two scaled coordinates
+        (exact), where every reported float is computed."""
+        a, b = self._inv
+        s1 = 1.0 / a
+        s2 = 1.0 / b
+        V = self.vertices
+        return (V[:, 0] * s1 * s2, V[:, 1] * s1 * s2)
+
+    def _arc(self, k: int) -> np.ndarray:
+        out = np.full((self.n, 2), np.nan)
+        js = np.flatnonzero(self.visible)
+        src = self._sources[k][js]
+        xs, ys = self._scaled
+        dx = xs[src] - xs[js]
+        dy = ys[src] - ys[js]
+        ln = np.sqrt(dx * dx + dy * dy)
+        ln[ln == 0.0] = np.nan  # only on untrusted non-simple input (validate=False)
+        out[js, 0] = dx / ln
+        out[js, 1] = dy / ln
+        return _ro(out)
+
+    @functools.cached_property
+    def arc_start(self) -> np.ndarray:
+        return self._arc(0)
+
+    @functools.cached_property
+    def arc_end(self) -> np.ndarray:
+        return self._arc(1)
+
+    def _shadow(self, k: int) -> Shadow:
+        n = self.n
+        kind = self._hit_kind[k]
+        edge = self._hit_edge[k]
+        vertex = np.where(kind == 2, edge, -1).astype(edge.dtype)
+        point = np.full((n, 2), np.nan)
+        clear = np.full(n, np.nan)
+        a, b = self._inv
+        xs, ys = self._scaled
+        V = self.vertices
+        clear[kind == 0] = np.inf
+        c1 = np.flatnonzero(kind == 1)
+        point[c1] = V[c1]
+        clear[c1] = 0.0
+        c2 = np.flatnonzero(kind == 2)
+        c3 = np.flatnonzero(kind == 3)
+        c23 = np.concatenate([c2, c3])
+        hx = np.empty(c23.size)
+        hy = np.empty(c23.size)
+        v = edge[c2]
+        point[c2] = V[v]
+        hx[: c2.size] = xs[v]
+        hy[: c2.size] = ys[v]
+        # a hit inside edge (e, e1), e its CCW-first end: the intersection of
+        # the line (source, j) with it, in floats
+        e = edge[c3].astype(np.int64)
+        e1 = (e + 1) % n
+        if not self.input_ccw:
+            e, e1 = e1, e
+        s = self._sources[k][c3]
+        sx = xs[s]
+        sy = ys[s]
+        ux = xs[c3] - sx
+        uy = ys[c3] - sy
+        oa = ux * (ys[e] - sy) - uy * (xs[e] - sx)
+        ob = ux * (ys[e1] - sy) - uy * (xs[e1] - sx)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            tt = oa / (oa - ob)
+        tt = np.clip(tt, 0.0, 1.0)
+        h3x = xs[e] + tt * (xs[e1] - xs[e])
+        h3y = ys[e] + tt * (ys[e1] - ys[e])
+        point[c3, 0] = h3x * a * b
+        point[c3, 1] = h3y * a * b
+        hx[c2.size:] = h3x
+        hy[c2.size:] = h3y
+        ddx = hx - xs[c23]
+        ddy = hy - ys[c23]
+        clear[c23] = np.sqrt(ddx * ddx + ddy * ddy) * a * b
+        return Shadow(edge, _ro(vertex), _ro(point), _ro(clear))
+
+    @functools.cached_property
+    def ccw_shadow(self) -> Shadow:
+        return self._shadow(0)
+
+    @functools.cached_property
+    def cw_shadow(self) -> Shadow:
+        return self._shadow(1)
 
     # -- derived views ---------------------------------------------------
     def __repr__(self) -> str:
@@ -142,7 +257,7 @@ class Ropes:  # noqa: PLR0904
             raise IndexError(f"vertex {j} is out of range for a polygon of {self.n} vertices")
         return j % self.n
 
-    def _sources(self, sense: Sense) -> np.ndarray:
+    def _sense_sources(self, sense: Sense) -> np.ndarray:
         if sense == "ccw":
             return self.ccw_source
         if sense == "cw":
@@ -151,7 +266,7 @@ class Ropes:  # noqa: PLR0904
 
     def shadow(self, sense: Sense) -> Shadow:
         """The :class:`Shadow` of one sense (``'ccw'`` or ``'cw'``)."""
-        self._sources(sense)
+        self._sense_sources(sense)
         return self.ccw_shadow if sense == "ccw" else self.cw_shadow
 
     def rope(self, j: int, sense: Sense = "ccw") -> list[int]:
@@ -168,7 +283,7 @@ class Ropes:  # noqa: PLR0904
         ([0, 1, 2, 3], [0, 4, 3])
         """
         j = self._check_vertex(j)
-        src = self._sources(sense)
+        src = self._sense_sources(sense)
         if not self.visible[j]:
             raise ValueError(f"vertex {j} is not externally visible: it has no convex rope")
         path = [j]
@@ -192,7 +307,7 @@ class Ropes:  # noqa: PLR0904
     def tree(self, sense: Sense = "ccw") -> np.ndarray:
         """The looped source tree (Figs. 5-6) as ``(m, 2)`` rows ``(child, parent)``
         for every visible vertex; the loop runs around the hull."""
-        src = self._sources(sense)
+        src = self._sense_sources(sense)
         kids = np.flatnonzero(self.visible)
         return np.stack([kids, src[kids]], axis=1)
 
