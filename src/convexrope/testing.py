@@ -1,11 +1,16 @@
 """Certificates for :class:`~convexrope.Ropes` results that users can check.
 
 :func:`check_ropes` verifies the invariants the algorithm guarantees, with
-exact rational arithmetic on the caller's own coordinates (``Fraction`` of a
-float is exact).  It is independent of the kernels: it re-derives each
-property from its definition.  Cost: O(n * (h + r)) for the structural checks
-(h hull size, r the summed lengths of the rope segments' pockets) and O(n^2)
-more with ``full=True``.
+exact predicates (:mod:`convexrope.core.predicates`) on the result's
+power-of-two scaled coordinates (exact), and exact rationals (``Fraction``
+of a float is exact) where a float direction cannot be aimed.  It never runs
+the rope pass: each global invariant is checked through local conditions
+that imply it (a source before its vertex in the sense's order and itself
+visible implies that the source walk reaches ``start``; a turn per tree
+edge covers every turn of every rope), and "meets no edge" by exact ray
+shooting on a box tree of the edges (:mod:`convexrope.core.certify`).
+Cost: O(n log h) for the structural checks, and one ray shot per rope
+segment and per free arc more with ``full=True`` (near-linear in practice).
 
 Checked invariants
 ------------------
@@ -13,12 +18,14 @@ Checked invariants
    ``hull_boundary`` holds exactly the vertices on the hull's boundary.
 2. Source tree (Figs. 5-6): every visible vertex has both sources, they are
    other vertices, following ``ccw_source`` from a visible vertex walks
-   strictly backward in CCW order and reaches ``start``; ``ccw_source[start]``
-   is the hull-boundary vertex before ``start``.
+   strictly backward in CCW order through visible vertices and reaches
+   ``start``; ``ccw_source[start]`` is the hull-boundary vertex before
+   ``start``.
 3. Ropes are convex (Sec. III): along every rope each turn is a left turn
-   (right for CW ropes) or straight.  With ``full=True`` also external: no
-   rope segment properly crosses an edge, and each leaves both of its ends
-   into the polygon's exterior.  (The paper states externality as "every
+   (right for CW ropes) or straight.  With ``full=True`` also external: the
+   segment from a vertex toward its source meets the polygon first at the
+   source (no crossing, no nearer vertex on the bounding ray), and it
+   leaves both of its ends into the polygon's exterior.  (The paper states externality as "every
    vertex between the segment's ends in polygon order lies left of it";
    that holds for the hull but not for ropes into spiral pockets, where the
    chain between can wind around the segment, so we check the geometric
@@ -36,19 +43,34 @@ from fractions import Fraction
 
 import numpy as np
 
+from .core import certify as C
 from .core.result import Ropes
 from .errors import CertificateError
 
 __all__ = ["CertificateError", "check_ropes"]
 
 
-def _orient(p, q, r) -> int:
-    v = (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
-    return (v > 0) - (v < 0)
+_WHY = {
+    C.HULL_TURN: "hull corner {j} is not a strict left turn",
+    C.OUTSIDE: "vertex {j} lies outside the hull",
+    C.VIS_SOURCE: "vertex {j}: visibility and {sense} source disagree",
+    C.SELF_SOURCE: "vertex {j} is its own {sense} source",
+    C.HIDDEN_SOURCE: "vertex {j}: its {sense} source is not a visible vertex",
+    C.NOT_MONOTONE: "{sense} rope to {j} is not monotone in {sense} order",
+    C.WRONG_TURN: "{sense} rope to {j} turns the wrong way at its source",
+    C.CROSSES: "{sense} rope segment to {j} meets the polygon before its source",
+    C.ENTERS: "{sense} rope segment to {j} enters the interior at an end",
+    C.FREE_RAY: "vertex {j}: the middle of its free arc meets an edge",
+}
 
 
 def check_ropes(r: Ropes, *, full: bool = False) -> None:
     """Raise :class:`CertificateError` unless ``r`` satisfies its invariants.
+
+    O(n log h) for the structural checks, and with ``full=True`` one exact
+    ray shot per rope segment and per free arc over a box tree of the edges
+    (:mod:`convexrope.core.raycast`): near-linear in practice (a 1e5-vertex
+    result is certified in well under a second).
 
     Examples
     --------
@@ -57,108 +79,94 @@ def check_ropes(r: Ropes, *, full: bool = False) -> None:
     >>> check_ropes(convexrope.ropes([(0, 0), (4, 0), (4, 4), (2, 1), (0, 4)]), full=True)
     """
     n = r.n
-    P = [(Fraction(float(x)), Fraction(float(y))) for x, y in r.vertices]
-    # CCW order position of each vertex, counted from start
-    step = 1 if r.input_ccw else -1
-    pos = np.empty(n, np.int64)
-    pos[(r.start + step * np.arange(n)) % n] = np.arange(n)
 
     def fail(msg):
         raise CertificateError(msg)
 
-    # 1. hull
-    H = r.hull.tolist()
-    if not H or H[0] != r.start:
+    H = np.asarray(r.hull, dtype=np.int64)
+    if H.size == 0 or H[0] != r.start:
         fail(f"hull must start at the start vertex {r.start}")
-    h = len(H)
-    for t in range(h):
-        a, b = H[t], H[(t + 1) % h]
-        if h >= 3 and _orient(P[H[t - 1]], P[a], P[b]) <= 0:
-            fail(f"hull corner {a} is not a strict left turn")
-    on = set()
-    for k in range(n):
-        for t in range(h):
-            a, b = H[t], H[(t + 1) % h]
-            o = _orient(P[a], P[b], P[k])
-            if o < 0:
-                fail(f"vertex {k} lies outside hull edge ({a}, {b})")
-            if o == 0:
-                on.add(k)
-    if set(r.hull_boundary.tolist()) != on:
+    hb = np.asarray(r.hull_boundary, dtype=np.int64)
+    src = np.stack([np.asarray(r.ccw_source, dtype=np.int64),
+                    np.asarray(r.cw_source, dtype=np.int64)])
+    if src[0, r.start] != hb[-1]:
+        fail("ccw_source[start] must be the hull-boundary vertex before start")
+    if src[1, r.start] != hb[1 % len(hb)]:
+        fail("cw_source[start] must be the hull-boundary vertex after start")
+    if np.any((src < -1) | (src >= n)):
+        fail("a source is not a vertex index")
+    # CCW order position of each vertex, counted from start
+    step = 1 if r.input_ccw else -1
+    pos = np.empty(n, np.int64)
+    pos[(r.start + step * np.arange(n)) % n] = np.arange(n)
+    xs, ys = r._scaled
+    x = np.append(xs, xs[:1])
+    y = np.append(ys, ys[:1])
+    vis = np.ascontiguousarray(r.visible, dtype=np.bool_)
+    code, where, sense, on, und = C.certify(x, y, bool(r.input_ccw), H, vis, src, pos,
+                                            int(r.start), bool(full))
+    if code != C.OK:
+        fail(_WHY[int(code)].format(j=int(where), sense=("ccw", "cw")[int(sense)]))
+    if set(hb.tolist()) != set(np.flatnonzero(on).tolist()):
         fail("hull_boundary differs from the vertices on the hull boundary")
-
-    vis = r.visible
-    hb = r.hull_boundary.tolist()
-    for sense, src in (("ccw", r.ccw_source), ("cw", r.cw_source)):
-        sgn = 1 if sense == "ccw" else -1
-        # 2. tree
-        for j in range(n):
-            if vis[j] != (src[j] >= 0):
-                fail(f"vertex {j}: visibility and {sense} source disagree")
-            if vis[j] and src[j] == j:
-                fail(f"vertex {j} is its own {sense} source")
-        if sense == "ccw" and src[r.start] != hb[-1]:
-            fail("ccw_source[start] must be the hull-boundary vertex before start")
-        if sense == "cw" and src[r.start] != hb[1 % len(hb)]:
-            fail("cw_source[start] must be the hull-boundary vertex after start")
-        for j in np.flatnonzero(vis).tolist():
-            rope = r.rope(j, sense)
-            # positions strictly monotone along the rope
-            ps = [int(pos[v]) if sgn > 0 else (n - int(pos[v])) % n for v in rope]
-            ps[0] = 0
-            if any(ps[t] >= ps[t + 1] for t in range(len(ps) - 1)) and len(rope) > 1:
-                fail(f"{sense} rope to {j} is not monotone in {sense} order: {rope}")
-            # 3. convex and external
-            for t in range(1, len(rope) - 1):
-                if sgn * _orient(P[rope[t - 1]], P[rope[t]], P[rope[t + 1]]) < 0:
-                    fail(f"{sense} rope to {j} turns the wrong way at {rope[t]}")
-            if full and len(rope) >= 2:
-                _check_external(P, rope[-2], rope[-1], sense, r.input_ccw, fail)
+    js = np.flatnonzero(vis)
     # 4. arcs
-    for j in np.flatnonzero(vis).tolist():
-        for u, s in ((r.arc_start[j], r.ccw_source[j]), (r.arc_end[j], r.cw_source[j])):
-            d = np.asarray(r.vertices[s] - r.vertices[j], float)
-            d = d / np.hypot(*d)
-            if not np.allclose(u, d, rtol=0, atol=1e-12):
-                fail(f"vertex {j}: arc vector does not point at its source {s}")
-    # 5. shadows
     V = np.asarray(r.vertices, float)
+    for u, s in ((r.arc_start, src[0]), (r.arc_end, src[1])):
+        d = V[s[js]] - V[js]
+        d = d / np.hypot(d[:, 0], d[:, 1])[:, None]
+        bad = ~np.all(np.abs(np.asarray(u)[js] - d) <= 1e-12, axis=1)
+        if bad.any():
+            j = int(js[np.argmax(bad)])
+            fail(f"vertex {j}: arc vector does not point at its source {int(s[j])}")
+    # 5. shadows
     scale = float(np.abs(V).max()) or 1.0
-    for sh, src in ((r.ccw_shadow, r.ccw_source), (r.cw_shadow, r.cw_source)):
-        for j in np.flatnonzero(vis).tolist():
-            c = sh.clearance[j]
-            if np.isinf(c) or c == 0:
-                continue
-            hpt = sh.point[j]
-            d = V[j] - V[src[j]]
-            w = hpt - V[j]
-            if abs(d[0] * w[1] - d[1] * w[0]) > 1e-9 * scale * (np.hypot(*d) + np.hypot(*w)):
-                fail(f"vertex {j}: shadow point is off the ray")
-            # the point is a reported float: "beyond" is judged within the same
-            # rounding allowance as "on the ray" (the kernel decided it exactly)
-            if d @ w <= -1e-9 * scale * np.hypot(*d) or not np.any(w):
-                fail(f"vertex {j}: shadow point is not beyond the contact")
-            e = sh.edge[j]
-            a, b = V[e], V[(e + 1) % n]
-            ab = b - a
-            ah = hpt - a
-            cr = ab[0] * ah[1] - ab[1] * ah[0]
-            if abs(cr) > 1e-9 * scale * (np.hypot(*ab) + np.hypot(*ah)) or not (
-                -1e-9 <= (ab @ ah) / (ab @ ab) <= 1 + 1e-9
-            ):
-                fail(f"vertex {j}: shadow point is not on the reported edge {e}")
-    # 6. free rays
+    for sh, s in ((r.ccw_shadow, src[0]), (r.cw_shadow, src[1])):
+        c = np.asarray(sh.clearance)[js]
+        sel = js[~(np.isinf(c) | (c == 0))]
+        hpt = np.asarray(sh.point)[sel]
+        d = V[sel] - V[s[sel]]
+        w = hpt - V[sel]
+        nd = np.hypot(d[:, 0], d[:, 1])
+        nw = np.hypot(w[:, 0], w[:, 1])
+        off = np.abs(d[:, 0] * w[:, 1] - d[:, 1] * w[:, 0]) > 1e-9 * scale * (nd + nw)
+        _first(sel, off, fail, "vertex {j}: shadow point is off the ray")
+        # the point is a reported float: "beyond" is judged within the same
+        # rounding allowance as "on the ray" (the kernel decided it exactly)
+        behind = (np.einsum("ij,ij->i", d, w) <= -1e-9 * scale * nd) | ~np.any(w, axis=1)
+        _first(sel, behind, fail, "vertex {j}: shadow point is not beyond the contact")
+        e = np.asarray(sh.edge)[sel].astype(np.int64)
+        A = V[e]
+        ab = V[(e + 1) % n] - A
+        ah = hpt - A
+        cr = ab[:, 0] * ah[:, 1] - ab[:, 1] * ah[:, 0]
+        t = np.einsum("ij,ij->i", ab, ah) / np.einsum("ij,ij->i", ab, ab)
+        offe = (np.abs(cr) > 1e-9 * scale * (np.hypot(ab[:, 0], ab[:, 1])
+                                             + np.hypot(ah[:, 0], ah[:, 1])))
+        offe |= ~((t >= -1e-9) & (t <= 1 + 1e-9))
+        if offe.any():
+            j = int(sel[np.argmax(offe)])
+            fail(f"vertex {j}: shadow point is not on the reported edge {int(e[np.argmax(offe)])}")
+    # 6. free rays the kernel could not aim with a float direction: exact rationals
     if full:
-        for j in np.flatnonzero(vis).tolist():
-            u0 = (P[r.ccw_source[j]][0] - P[j][0], P[r.ccw_source[j]][1] - P[j][1])
-            u1 = (P[r.cw_source[j]][0] - P[j][0], P[r.cw_source[j]][1] - P[j][1])
-            d = _mid_direction(u0, u1)
-            for k in range(n):
-                a, b = k, (k + 1) % n
-                if a == j or b == j:
-                    continue
-                if _ray_meets_segment(P[j], d, P[a], P[b]):
-                    fail(f"vertex {j}: the middle of its free arc meets edge {k}")
+        und = np.flatnonzero(und)
+        if und.size:
+            P = [(Fraction(float(a)), Fraction(float(b))) for a, b in r.vertices]
+            for j in und.tolist():
+                u0 = (P[src[0, j]][0] - P[j][0], P[src[0, j]][1] - P[j][1])
+                u1 = (P[src[1, j]][0] - P[j][0], P[src[1, j]][1] - P[j][1])
+                d = _mid_direction(u0, u1)
+                for k in range(n):
+                    a, b = k, (k + 1) % n
+                    if a == j or b == j:
+                        continue
+                    if _ray_meets_segment(P[j], d, P[a], P[b]):
+                        fail(f"vertex {j}: the middle of its free arc meets edge {k}")
+
+
+def _first(sel, bad, fail, msg):
+    if bad.any():
+        fail(msg.format(j=int(sel[np.argmax(bad)])))
 
 
 def _mid_direction(u0, u1):
@@ -196,40 +204,3 @@ def _ray_meets_segment(o, d, a, b) -> bool:
     # t = cross(oa, ab) / cross(d, ab), must be > 0
     num, den = cross(oa, ab), cross(d, ab)
     return num * den > 0
-
-
-def _check_external(P, a, b, sense, ccw, fail):
-    """Rope segment (a, b) is in the closure of the exterior (exact)."""
-    n = len(P)
-    pa, pb = P[a], P[b]
-    for k in range(n):
-        c, d = P[k], P[(k + 1) % n]
-        o1, o2 = _orient(pa, pb, c), _orient(pa, pb, d)
-        o3, o4 = _orient(c, d, pa), _orient(c, d, pb)
-        if o1 * o2 < 0 and o3 * o4 < 0:
-            fail(f"{sense} rope segment ({a}, {b}) crosses edge {k}")
-    for u, w in ((a, b), (b, a)):
-        prv, nxt = P[(u - 1) % n], P[(u + 1) % n]
-        pu, pw = P[u], P[w]
-        # interior wedge at u (either orientation): directions strictly
-        # between the two incident edges on the interior side
-        if _strictly_inside_wedge(pu, prv, nxt, pw, ccw):
-            fail(f"{sense} rope segment ({a}, {b}) enters the interior at {u}")
-
-
-def _strictly_inside_wedge(pu, prv, nxt, pw, ccw):
-    if not ccw:
-        prv, nxt = nxt, prv
-    # polygon CCW: interior wedge runs CCW from direction nxt to direction prv
-    def cross(u, v):
-        return u[0] * v[1] - u[1] * v[0]
-
-    a = (nxt[0] - pu[0], nxt[1] - pu[1])
-    b = (prv[0] - pu[0], prv[1] - pu[1])
-    d = (pw[0] - pu[0], pw[1] - pu[1])
-    ab = cross(a, b)
-    if ab > 0:
-        return cross(a, d) > 0 and cross(d, b) > 0
-    if ab < 0:
-        return not (cross(b, d) >= 0 and cross(d, a) >= 0)
-    return cross(a, d) > 0

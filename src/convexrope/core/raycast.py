@@ -259,9 +259,11 @@ def _hit_bound(ox, oy, dx, dy, dd, dl, kind, ax, ay, bx, by):
 
 
 @jit(nogil=True)
-def first_hit(x, y, box, stack, ox, oy, dx, dy, skip_a, skip_b):
+def first_hit(x, y, box, stack, ox, oy, qx, qy, hx, hy, skip_a, skip_b):
     """First hit, strictly beyond ``o``, of the ray from ``o`` in direction
-    ``d`` with the polygon's edges other than ``skip_a`` and ``skip_b``.
+    ``h - q`` with the polygon's edges other than ``skip_a`` and ``skip_b``.
+    The exact predicates use the points as given; the rounded direction
+    ``d = h - q`` only steers the box tests.
 
     Returns ``(kind, index, examined)`` as
     :func:`convexrope.core.shooting.scan_ray`: kind 0 no hit, 2 the first
@@ -275,8 +277,8 @@ def first_hit(x, y, box, stack, ox, oy, dx, dy, skip_a, skip_b):
     """
     n = x.shape[0] - 1
     M = box.shape[0] // 2
-    qx = ox - dx  # a point behind o: the ray is o + t (o - q), t > 0
-    qy = oy - dy
+    dx = hx - qx
+    dy = hy - qy
     best_kind = 0
     best = -1
     bax = 0.0
@@ -310,16 +312,16 @@ def first_hit(x, y, box, stack, ox, oy, dx, dy, skip_a, skip_b):
                 ay = y[a]
                 bx = x[b]
                 by = y[b]
-                oa = cross_xy(qx, qy, ox, oy, ox, oy, ax, ay)
+                oa = cross_xy(qx, qy, hx, hy, ox, oy, ax, ay)
                 kind = 0
                 if oa == 0:
-                    if dot_xy(ox, oy, ax, ay, qx, qy, ox, oy) > 0:
+                    if dot_xy(ox, oy, ax, ay, qx, qy, hx, hy) > 0:
                         kind = 2
                 else:
-                    ob = cross_xy(qx, qy, ox, oy, ox, oy, bx, by)
+                    ob = cross_xy(qx, qy, hx, hy, ox, oy, bx, by)
                     if oa != ob and ob != 0:
                         if orient_xy(ax, ay, bx, by, ox, oy) * cross_xy(
-                            ax, ay, bx, by, qx, qy, ox, oy
+                            ax, ay, bx, by, qx, qy, hx, hy
                         ) < 0:
                             kind = 3
                 if kind != 0:
@@ -436,8 +438,7 @@ def shoot_all_fast(x, y, xq, yq, js, ss, s2s, local, stats):
                     if box.shape[0] == 0:
                         box = build_tree(x, y)
                     w = ss[q] if sense == 0 else s2s[q]
-                    k, i, e = first_hit(x, y, box, stack, x[t], y[t], x[t] - x[w],
-                                        y[t] - y[w], tp, t)
+                    k, i, e = first_hit(x, y, box, stack, x[t], y[t], x[w], y[w], x[t], y[t], tp, t)
                     if sense == 1:
                         if k == 2:
                             i = (n - i) % n
