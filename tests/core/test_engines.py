@@ -19,6 +19,7 @@ import pytest
 
 import convexrope
 from convexrope.core import raycast
+from convexrope.testing import check_ropes
 
 _FIELDS = ("hull", "hull_boundary", "visible", "ccw_source", "cw_source",
            "raw_ccw_source", "raw_cw_source", "arc_start", "arc_end")
@@ -83,6 +84,7 @@ def test_fixed_polygons(name, threshold):
     pts = FIXED[name]
     for _ in range(3):  # the same polygon from other start vertices and orientations
         assert differences(pts) == []
+        check_ropes(convexrope.ropes(pts), full=True)
         pts = G.reorient(rng, pts)
 
 
@@ -94,6 +96,30 @@ def test_larger_polygons(n, threshold):
     assert differences(G.random_star(R, n, integer=False)) == []
     assert differences(G.comb(n // 6, n // 2)) == []
     assert differences(G.rect_comb(n // 4)) == []
+
+
+@pytest.mark.parametrize("gen", ["degenerate", "near_degenerate", "grid_walk", "paper"])
+def test_full_certificate_on_random_generators(gen):
+    """``check_ropes(full=True)`` (exact ray shots on the box tree) accepts
+    every result, degenerate sets included."""
+    for k in range(60):
+        R = random.Random(f"certificate-{gen}-{k}")
+        check_ropes(convexrope.ropes(G.reorient(R, GENERATORS[gen](R))), full=True)
+
+
+def test_full_certificate_catches_a_source_behind_an_edge():
+    """A source moved to a vertex that is not visible along the segment: the
+    rope segment then meets the polygon before it (``U`` fixture)."""
+    import dataclasses
+
+    from convexrope.testing import CertificateError
+
+    r = convexrope.ropes(G.FIXTURES["U"])
+    bad = r._sources.copy()
+    j = int(np.flatnonzero(r.visible)[3])
+    bad[0, j] = (j + r.n // 2) % r.n
+    with pytest.raises(CertificateError):
+        check_ropes(dataclasses.replace(r, _sources=bad), full=True)
 
 
 def test_unknown_engine_is_refused():
