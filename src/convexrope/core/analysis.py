@@ -14,18 +14,23 @@ import numpy as np
 from ..config import PARALLEL_MIN_N
 from ..errors import InvalidPolygonError
 from . import _assemble as A
+from . import raycast
 from .consistency import ring_fault
-from .result import STAT_NAMES, Ropes, Shadow, _ro
+from .raycast import shoot_all_fast
+from .result import STAT_NAMES, Ropes, _ro
 from .rope_pass import N_STATS, rope_pass
 from .shooting import shoot_all
 from .validate import Prepared, _intersection_message, prepare, simplicity_fault
+
+#: The engines :func:`ropes` offers.
+ENGINES = ("fast", "paper")
 
 
 def _stats_dict(a: np.ndarray) -> dict:
     return {name: int(a[k]) for k, name in enumerate(STAT_NAMES)}
 
 
-def ropes(vertices, *, validate: bool = True) -> Ropes:
+def ropes(vertices, *, validate: bool = True, engine: str = "fast") -> Ropes:
     """Convex ropes, external visibility and shadows of a simple polygon.
 
     Parameters
@@ -49,6 +54,14 @@ def ropes(vertices, *, validate: bool = True) -> Ropes:
         then get a wrong visible set.  Use it only for rings known to be
         simple.
 
+    engine : {"fast", "paper"}, default "fast"
+        ``"paper"`` runs the paper's algorithm as printed (Sec. V-VI; the
+        work counters in ``stats`` count its predicate calls) with shadows by
+        the pocket chain scan; ``"fast"`` finds the same shadows by exact
+        ray shooting over a box tree of the edges
+        (:mod:`convexrope.core.raycast`).  Both give identical results
+        (``docs/algorithm.md``).
+
     Returns
     -------
     Ropes
@@ -70,13 +83,15 @@ def ropes(vertices, *, validate: bool = True) -> Ropes:
     >>> float(r.ccw_shadow.clearance[3])
     0.0
     """
+    if engine not in ENGINES:
+        raise ValueError(f"engine must be one of {', '.join(map(repr, ENGINES))}, got {engine!r}")
     prep = prepare(vertices, validate=False)
     fault = None
     if validate and prep.n >= PARALLEL_MIN_N:
         # the exact simplicity sweep runs on the second core meanwhile
         fut = _Beside(simplicity_fault, prep)
         try:
-            result = _analyse(prep, threads=False)
+            result = _analyse(prep, threads=False, engine=engine)
         except ValueError:
             result = None
         fault = fut.result()
@@ -86,7 +101,7 @@ def ropes(vertices, *, validate: bool = True) -> Ropes:
         result = None
         if fault is None:
             try:
-                result = _analyse(prep, certify=not validate)
+                result = _analyse(prep, certify=not validate, engine=engine)
             except InvalidPolygonError:
                 raise
             except ValueError as exc:  # raised by the kernels on non-simple input
@@ -144,7 +159,8 @@ def _pair(f, args_a, args_b, threads):
     return ra, fut.result()
 
 
-def _analyse(prep: Prepared, threads: bool | None = None, certify: bool = False) -> Ropes:
+def _analyse(prep: Prepared, threads: bool | None = None, certify: bool = False,
+             engine: str = "fast") -> Ropes:
     """The passes on a prepared polygon.  With ``certify`` (the ring was not
     swept for simplicity) the rope pass's hull and the boundary's winding are
     checked first (:mod:`convexrope.core.consistency`)."""
@@ -170,27 +186,23 @@ def _analyse(prep: Prepared, threads: bool | None = None, certify: bool = False)
                 "that meet)"
             )
     ccw, cw, vis, js = A.contacts(prep.x, prep.y, src_p, src_q)
-    jq = (n - js) % n
-    (kind_c, idx_c), (kind_w, idx_w) = _pair(
-        shoot_all,
-        (prep.x, prep.y, js, ccw[js], cw[js], st_sh),
-        (prep.xq, prep.yq, jq, (n - cw[js]) % n, (n - ccw[js]) % n, st_sh2),
-        threads,
+    if engine == "paper":
+        jq = (n - js) % n
+        (kind_c, idx_c), (kind_w, idx_w) = _pair(
+            shoot_all,
+            (prep.x, prep.y, js, ccw[js], cw[js], st_sh),
+            (prep.xq, prep.yq, jq, (n - cw[js]) % n, (n - ccw[js]) % n, st_sh2),
+            threads,
+        )
+    else:
+        kind_c, idx_c, kind_w, idx_w = shoot_all_fast(
+            prep.x, prep.y, prep.xq, prep.yq, js, ccw[js], cw[js], raycast.LOCAL, st_sh
+        )
+    itype = np.int32 if n < 2**31 - 1 else np.int64
+    visible, sources, partial, hit_kind, hit_edge = A.compact(
+        order, prep.input_ccw, ccw, cw, vis, js, kind_c, idx_c, kind_w, idx_w, itype
     )
-    P = prep.points
-    (
-        visible, ccw_source, cw_source, raw_ccw, raw_cw, arc0, arc1,
-        sh_edge, sh_vertex, sh_point, sh_clear,
-    ) = A.assemble(
-        prep.x, prep.y, np.ascontiguousarray(P[:, 0]), np.ascontiguousarray(P[:, 1]),
-        prep.inv[0], prep.inv[1], order, prep.input_ccw, ccw, cw, vis, js,
-        kind_c, idx_c, kind_w, idx_w,
-    )
-    hb = order[hull_p]
-    shadows = [
-        Shadow(_ro(sh_edge[k]), _ro(sh_vertex[k]), _ro(sh_point[k]), _ro(sh_clear[k]))
-        for k in range(2)
-    ]
+    hb = order[hull_p].astype(itype)
     st_sh += st_sh2
     stats = {"ccw": _stats_dict(st_ccw), "cw": _stats_dict(st_cw), "shadow": _stats_dict(st_sh)}
     return Ropes(
@@ -201,14 +213,11 @@ def _analyse(prep: Prepared, threads: bool | None = None, certify: bool = False)
         hull=_ro(hb[corner]),
         hull_boundary=_ro(hb),
         visible=_ro(visible),
-        ccw_source=_ro(ccw_source),
-        cw_source=_ro(cw_source),
-        raw_ccw_source=_ro(raw_ccw),
-        raw_cw_source=_ro(raw_cw),
-        arc_start=_ro(arc0),
-        arc_end=_ro(arc1),
-        ccw_shadow=shadows[0],
-        cw_shadow=shadows[1],
+        _sources=_ro(sources),
+        _partial=_ro(partial),
+        _hit_kind=_ro(hit_kind),
+        _hit_edge=_ro(hit_edge),
+        _inv=prep.inv,
         stats=stats,
         holes_ignored=prep.holes,
     )
