@@ -9,8 +9,8 @@ import json
 
 import numpy as np
 import pytest
+from batch_corpus import star
 from click.testing import CliRunner
-from conftest import star
 from hypothesis import given, settings
 from hypothesis import strategies as st
 

@@ -13,7 +13,7 @@ import time
 
 import numpy as np
 import pytest
-from conftest import CHUNK, N_IMAGES, N_MESHES, TOP
+from batch_corpus import CHUNK, N_IMAGES, N_MESHES, TOP, Corpus, make_corpus
 
 from convexrope import grasps, ropes
 from convexrope import io as cio
@@ -22,6 +22,26 @@ batch = pytest.importorskip("convexrope.batch")
 pytest.importorskip("distributed")
 
 pytestmark = pytest.mark.xdist_group("batch-cluster")
+
+
+# The corpus, and a real LocalCluster of 2 worker processes started once for
+# these tests (one xdist group), the kernels compiled here first so that the
+# workers load them from numba's cache.
+@pytest.fixture(scope="session")
+def corpus(tmp_path_factory) -> Corpus:
+    return make_corpus(tmp_path_factory)
+
+
+@pytest.fixture(scope="session")
+def cluster():
+    distributed = pytest.importorskip("distributed")
+    from convexrope.batch import warm_up
+
+    warm_up()  # compile into numba's cache once; the workers load it
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None, silence_logs=40) as lc, \
+            distributed.Client(lc) as client:
+        yield client
 
 
 def frame(out, table: str = "parts"):

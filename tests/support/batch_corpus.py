@@ -1,4 +1,4 @@
-"""The batch tests' corpus and cluster.
+"""The batch tests' generated parts and corpus (used by ``tests/batch``).
 
 * ``corpus``: 2,000 generated parts in files of five 2D formats (written by
   the project's writers; DXF through ezdxf), a Parquet table of WKB rows
@@ -66,8 +66,7 @@ def _write_corrupt(d: Path) -> list:
     return paths
 
 
-@pytest.fixture(scope="session")
-def corpus(tmp_path_factory) -> Corpus:
+def make_corpus(tmp_path_factory) -> Corpus:
     pa = pytest.importorskip("pyarrow")
     pq = pytest.importorskip("pyarrow.parquet")
     shapely = pytest.importorskip("shapely")
@@ -119,16 +118,3 @@ def corpus(tmp_path_factory) -> Corpus:
     labels += [f"{table}: row {r}" for r in bad_rows]
     n_parts = sum(N_FILES.values()) + 3 + N_TABLE
     return Corpus(root, inputs, labels, table, bad_rows, n_parts)
-
-
-@pytest.fixture(scope="session")
-def cluster():
-    distributed = pytest.importorskip("distributed")
-    from convexrope.batch import warm_up
-
-    warm_up()  # compile into numba's cache once; the workers load it
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  dashboard_address=None, silence_logs=40) as lc, \
-            distributed.Client(lc) as client:
-        yield client
-
