@@ -89,21 +89,9 @@ def fig10(n, rng=None):
 
 
 def coast(n, rng):
-    import shapely
+    import polygons  # tests/support/polygons.py
 
-    while True:
-        th = 2.0 * np.pi * np.arange(8) / 8
-        P = np.column_stack([np.cos(th), np.sin(th)])
-        while len(P) < n:
-            Q = np.roll(P, -1, axis=0)
-            d = Q - P
-            s = np.clip(rng.normal(0.0, 0.1, len(P)), -0.2, 0.2)
-            M = 0.5 * (P + Q) + s[:, None] * np.column_stack([-d[:, 1], d[:, 0]])
-            out = np.empty((2 * len(P), 2))
-            out[0::2], out[1::2] = P, M
-            P = out
-        if shapely.LinearRing(P).is_simple:
-            return P
+    return polygons.displaced_coastline(n, rng)
 
 
 def count_all(r):

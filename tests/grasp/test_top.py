@@ -8,30 +8,13 @@ import random
 import numpy as np
 import polygons
 import pytest
-from polygons import gear, rect_comb
+from polygons import displaced_coastline, gear, rect_comb
 
 from convexrope.grasp import Gripper, grasps
 
 
 def coastline(n, seed):
-    """Random midpoint displacement from an octagon (kept simple: small
-    displacements, checked with shapely)."""
-    shapely = pytest.importorskip("shapely")
-    rng = np.random.default_rng(seed)
-    while True:
-        th = 2 * np.pi * np.arange(8) / 8
-        P = np.column_stack([np.cos(th), np.sin(th)])
-        while len(P) < n:
-            d = np.roll(P, -1, axis=0) - P
-            s = np.clip(rng.normal(0.0, 0.1, len(P)), -0.2, 0.2)
-            nrm = np.column_stack([-d[:, 1], d[:, 0]])
-            M = 0.5 * (P + np.roll(P, -1, axis=0)) + s[:, None] * nrm
-            Q = np.empty((2 * len(P), 2))
-            Q[0::2], Q[1::2] = P, M
-            P = Q
-        if shapely.LinearRing(P).is_simple:
-            return P
-
+    return displaced_coastline(n, np.random.default_rng(seed))
 
 def _key(g):
     rev = None if g.reverse is None else (g.reverse.kind, [c.vertices for c in g.reverse.contacts],

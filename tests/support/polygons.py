@@ -571,3 +571,28 @@ def rect_comb(teeth, w=2, gap=2, h=6, base=2):
         if k < teeth - 1:
             top += [(x0 + w, base), (x0 + w + gap, base)]
     return [(0, 0), (L, 0)] + top[::-1]
+
+
+def displaced_coastline(n, rng):
+    """A coastline-like polygon of at least ``n`` vertices: random midpoint
+    displacement from an octagon, every edge split at its midpoint pushed
+    sideways by a clipped normal fraction of the edge (kept simple: redrawn
+    until the exact simplicity check accepts it)."""
+    import convexrope
+
+    while True:
+        th = 2.0 * np.pi * np.arange(8) / 8
+        P = np.column_stack([np.cos(th), np.sin(th)])
+        while len(P) < n:
+            d = np.roll(P, -1, axis=0) - P
+            s = np.clip(rng.normal(0.0, 0.1, len(P)), -0.2, 0.2)
+            M = 0.5 * (P + np.roll(P, -1, axis=0)) + s[:, None] * np.column_stack(
+                [-d[:, 1], d[:, 0]])
+            Q = np.empty((2 * len(P), 2))
+            Q[0::2], Q[1::2] = P, M
+            P = Q
+        try:
+            convexrope.ropes(P)
+        except convexrope.InvalidPolygonError:
+            continue
+        return P
