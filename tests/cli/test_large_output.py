@@ -176,6 +176,7 @@ def test_large_outputs_of_the_command_line_are_unchanged(mid_file):
     r = convexrope.ropes(rec.vertices)
     for indent in (None, 2):
         d = documents.result_base(rec, fmt=res.format, vertices=r.vertices)
+        d["tol"] = rec.tol
         d["ropes"] = documents.ropes_record(r)
         expected = old_json(documents.document("ropes", [d]), indent) + "\n"
         args = ["-q", "ropes", str(mid_file), "--json"] + ([] if indent is None else

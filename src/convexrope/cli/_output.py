@@ -294,6 +294,8 @@ def result_records(res, results: list, kind: str, record, polygon, lazy: bool = 
                                   vertices=None if value is None else polygon(value))
         if kind == "grasps":  # the length tolerance the grasps were planned under
             d["tol"] = documents.number(getattr(value if value is not None else rec, "tol", 0.0))
+        elif kind == "ropes":  # the part's tolerance as read (the analysis is exact)
+            d["tol"] = documents.number(getattr(rec, "tol", 0.0))
         d[kind] = None if value is None else record(value)
         out.append(d)
     return out
