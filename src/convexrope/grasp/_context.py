@@ -17,6 +17,7 @@ from ..core.analysis import ropes as _ropes
 from ..core.result import Ropes
 from . import _order as KO
 from . import _surface_kernels as KS
+from . import codes as K
 from ._bundles import ArcData, PolygonData, ShadowData, SurfaceData
 from .codes import CCW, CW, END_AT_HEAD
 
@@ -142,16 +143,6 @@ class _Context:
         self._arc_rows = None
         self._bounds = {}
 
-    def bounds(self, mu: float):
-        """The candidates binned by score bound for friction ``mu``
-        (:class:`convexrope.grasp._prune.Bounds`), built on first use."""
-        b = self._bounds.get(float(mu))
-        if b is None:
-            from ._prune import Bounds
-
-            b = self._bounds[float(mu)] = Bounds(self, mu)
-        return b
-
     # -- vertex contacts: for each arc, a cyclic range of sorted surfaces ----
     def arc_rows(self):
         """(rows, lo, count, target, count per arc): arc ``rows[i]`` pairs with
@@ -214,3 +205,16 @@ def _as_ropes(polygon_or_ropes) -> Ropes:
     if isinstance(polygon_or_ropes, Ropes):
         return polygon_or_ropes
     return _ropes(polygon_or_ropes)
+
+
+def _ss_rows(ctx: _Context):
+    """For each ccw surface: the slice of cw surfaces with exactly the same
+    palm direction (the pairing of Sec. III by sorted directions)."""
+    sense, gid = ctx.S.sense, ctx.gid
+    cw = np.flatnonzero(sense == K.CW)
+    cw = cw[np.argsort(gid[cw], kind="stable")]
+    ng = int(gid.max()) + 1 if ctx.m else 0
+    lo = np.searchsorted(gid[cw], np.arange(ng), side="left")
+    hi = np.searchsorted(gid[cw], np.arange(ng), side="right")
+    rows = np.flatnonzero(sense == K.CCW)
+    return rows, lo[gid[rows]], hi[gid[rows]] - lo[gid[rows]], cw

@@ -36,6 +36,7 @@ import math
 import numpy as np
 
 from ..config import jit
+from ._context import _ss_rows
 
 #: Added to every bound (scores are in [0, 1]; their float error is ~1e-15).
 MARGIN = 1e-9
@@ -170,7 +171,6 @@ class Bounds:
         self.srf = srf
         self.ss = None
         self.sv = None
-        from .planner import _ss_rows  # the same candidate rows as the enumeration
 
         if ctx.m:
             rows, lo, cnt, cw = _ss_rows(ctx)
@@ -227,3 +227,12 @@ class Bounds:
     def limit(klo: int) -> float:
         """A bound above every candidate of a bin below ``klo``."""
         return klo * (_TOP / BINS) + 1e-12 if klo > 0 else -math.inf
+
+
+def bounds(ctx, mu: float) -> Bounds:
+    """The candidates of ``ctx`` binned by score bound for friction ``mu``,
+    built on first use and kept with the context."""
+    b = ctx._bounds.get(float(mu))
+    if b is None:
+        b = ctx._bounds[float(mu)] = Bounds(ctx, mu)
+    return b

@@ -25,7 +25,8 @@ from . import _evaluate as KE
 from . import _tolerance as KT
 from . import codes as K
 from ._bundles import Candidates, GripperData, envelope_work
-from ._context import _as_ropes, _Context, _context
+from ._context import _as_ropes, _Context, _context, _ss_rows
+from ._prune import bounds
 from .codes import KINDS
 from .exact import resolve
 from .gripper import Gripper
@@ -69,19 +70,6 @@ def _check_args(gripper, angle_tol, kinds, top):
             raise ValueError(f"top must be None or an integer >= 0, got {top!r}")
         top = int(top)
     return angle_tol, kinds, top
-
-
-def _ss_rows(ctx: _Context):
-    """For each ccw surface: the slice of cw surfaces with exactly the same
-    palm direction (the pairing of Sec. III by sorted directions)."""
-    sense, gid = ctx.S.sense, ctx.gid
-    cw = np.flatnonzero(sense == K.CW)
-    cw = cw[np.argsort(gid[cw], kind="stable")]
-    ng = int(gid.max()) + 1 if ctx.m else 0
-    lo = np.searchsorted(gid[cw], np.arange(ng), side="left")
-    hi = np.searchsorted(gid[cw], np.arange(ng), side="right")
-    rows = np.flatnonzero(sense == K.CCW)
-    return rows, lo[gid[rows]], hi[gid[rows]] - lo[gid[rows]], cw
 
 
 def _expand_rows(rows, lo, cnt, target, chunk):
@@ -452,7 +440,7 @@ def _pruned_rows(ctx, gripper, angle_tol, kinds, chunk, top):
         return s
 
     kth = kth_score()
-    B = ctx.bounds(gripper.mu)
+    B = bounds(ctx, gripper.mu)
     for klo, batches in B.rounds(max(1024, 16 * top)):
         for mode, a, b in batches:
             for k in range(0, a.shape[0], chunk):
