@@ -10,6 +10,8 @@ function, never hits numba's cache.
 
 from __future__ import annotations
 
+import contextlib
+
 from numba import njit
 
 __all__ = ["jit", "PARALLEL_MIN_N", "MIN_RELATIVE_MAGNITUDE", "DEFAULT_TOLERANCE",
@@ -68,3 +70,194 @@ def jit(func=None, /, **options):
     if func is None:
         return njit(**options)
     return njit(**options)(func)
+
+
+# ---------------------------------------------------------------------------
+# Compile only what a call needs
+# ---------------------------------------------------------------------------
+#
+# Compiling the kernels costs tens of seconds once per installation, and
+# loading them from numba's cache still costs about a second per process; a
+# polygon of a few hundred vertices is analysed by the same code, run by the
+# Python interpreter, in a few milliseconds.  So a kernel that is not yet
+# compiled in this process is run interpreted while that is cheaper than
+# compiling it: every call first estimates its interpreted time from its work
+# (vertices, or surfaces for the grasp kernels), and the process interprets
+# until the time it has spent interpreting would exceed what compiling costs
+# (the ski-rental rule: never more than about twice the better choice made
+# with hindsight).  Both run the same function on the same IEEE doubles, so
+# the results are bit for bit the same (tests/test_jit.py checks it on every
+# generator of the tests); only the time differs.
+
+#: Environment variable choosing the policy: ``auto`` (default), ``compiled``
+#: (always compile or load the kernels: what long runs and the batch workers
+#: want) or ``interpreted`` (never compile).
+JIT_ENV = "CONVEXROPE_JIT"
+JIT_MODES = ("auto", "compiled", "interpreted")
+
+#: Interpreted seconds per unit of work (a vertex of ``ropes()``; measured on
+#: random stars and the built-in parts, see benchmarks/bench_start.py).
+INTERPRETED_SECONDS_PER_WORK = 150e-6
+
+#: Interpreted seconds a process may spend before it compiles its kernels
+#: when numba's cache holds them (loading costs about a second) and when it
+#: does not (compiling costs tens of seconds).
+INTERPRET_BUDGET_CACHED = 0.5
+INTERPRET_BUDGET_COLD = 10.0
+
+_TWINS: dict = {}
+_NAMESPACES: dict = {}
+
+
+class _Policy:
+    """The per-process state of :func:`kernel`."""
+
+    def __init__(self):
+        self.spent = 0.0  # seconds spent interpreting
+        self.noted = False  # the compile notice was given
+        self.mode = None  # None: read JIT_ENV on first use
+        self.notice = _stderr_notice
+
+    def current(self) -> str:
+        if self.mode is None:
+            import os
+
+            mode = os.environ.get(JIT_ENV, "auto").strip().lower() or "auto"
+            if mode not in JIT_MODES:
+                raise ValueError(
+                    f"{JIT_ENV}={mode!r}: must be one of {', '.join(JIT_MODES)}")
+            self.mode = mode
+        return self.mode
+
+
+def _stderr_notice(message: str) -> None:
+    import sys
+
+    print(f"convexrope: {message}", file=sys.stderr, flush=True)
+
+
+_POLICY = _Policy()
+
+
+def set_jit_mode(mode: str | None) -> None:
+    """Choose how kernels run in this process: ``"auto"``, ``"compiled"`` or
+    ``"interpreted"`` (see :data:`JIT_MODES`); ``None`` reads
+    :data:`JIT_ENV` again."""
+    if mode is not None and mode not in JIT_MODES:
+        raise ValueError(f"JIT mode must be one of {', '.join(JIT_MODES)}, got {mode!r}")
+    _POLICY.mode = mode
+
+
+@contextlib.contextmanager
+def jit_mode(mode: str):
+    """Run the enclosed calls with the JIT mode ``mode`` (see
+    :func:`set_jit_mode`), then restore the previous one.
+
+    Examples
+    --------
+    >>> import convexrope
+    >>> with jit_mode("interpreted"):
+    ...     convexrope.ropes([(0, 0), (2, 0), (1, 1)]).hull.tolist()
+    [0, 1, 2]
+    """
+    before = _POLICY.mode
+    set_jit_mode(mode)
+    try:
+        yield
+    finally:
+        _POLICY.mode = before
+
+
+def set_compile_notice(fn) -> None:
+    """Where the one-line compile notice goes: a function taking the message,
+    or ``None`` for no notice.  The default prints it on standard error."""
+    _POLICY.notice = fn
+
+
+def _is_cached(disp) -> bool:
+    """Whether numba's on-disk cache has an index for ``disp``."""
+    import os
+
+    try:
+        return os.path.exists(disp._cache._cache_file._index_path)
+    except AttributeError:  # another numba layout: assume the worst
+        return False
+
+
+def interpreted(disp):
+    """The pure-Python twin of the kernel ``disp``: its own function, whose
+    calls to other kernels go to their twins (so nothing is compiled).
+
+    A twin's globals are a copy of its module's, taken on first use, with
+    every kernel replaced by its twin.
+    """
+    import types
+
+    twin = _TWINS.get(id(disp))
+    if twin is None:
+        f = disp.py_func
+        g = f.__globals__
+        ns = _NAMESPACES.get(g["__name__"])
+        fill = ns is None
+        if fill:
+            ns = _NAMESPACES[g["__name__"]] = dict(g)
+        twin = types.FunctionType(f.__code__, ns, f.__name__, f.__defaults__, f.__closure__)
+        twin.__kwdefaults__ = f.__kwdefaults__
+        twin.__doc__ = f.__doc__
+        _TWINS[id(disp)] = twin
+        if fill:  # after registering: kernels of one module call each other
+            from numba.core.dispatcher import Dispatcher
+
+            for k, v in g.items():
+                if isinstance(v, Dispatcher):
+                    ns[k] = interpreted(v)
+    return twin
+
+
+def _timed(twin):
+    import time
+
+    def run(*args):
+        t0 = time.perf_counter()
+        try:
+            return twin(*args)
+        finally:
+            _POLICY.spent += time.perf_counter() - t0
+
+    return run
+
+
+def kernel(disp, work: int):
+    """The kernel ``disp`` to call for ``work`` units of work: the compiled
+    kernel, or its interpreted twin while that is cheaper (see above).
+
+    The first kernel that must be compiled in a process without numba's
+    cache gives one line on standard error (:func:`set_compile_notice`).
+    """
+    if getattr(disp, "py_func", None) is None:  # NUMBA_DISABLE_JIT: a plain function
+        return disp
+    mode = _POLICY.current()
+    if mode == "compiled":
+        return _compiled(disp)
+    if mode == "interpreted":
+        return interpreted(disp)
+    if disp.overloads:
+        return disp
+    cached = _is_cached(disp)
+    budget = INTERPRET_BUDGET_CACHED if cached else INTERPRET_BUDGET_COLD
+    if _POLICY.spent + work * INTERPRETED_SECONDS_PER_WORK <= budget:
+        return _timed(interpreted(disp))
+    return _compiled(disp, cached)
+
+
+def _compiled(disp, cached: bool | None = None):
+    if not _POLICY.noted and not disp.overloads:
+        if cached is None:
+            cached = _is_cached(disp)
+        if not cached:
+            _POLICY.noted = True
+            if _POLICY.notice is not None:
+                _POLICY.notice(
+                    "compiling the numba kernels for large work (once per installation "
+                    "and numba cache; about 30-60 s)")
+    return disp

@@ -43,6 +43,7 @@ from fractions import Fraction
 
 import numpy as np
 
+from .config import kernel
 from .core import certify as C
 from .core.result import Ropes
 from .errors import CertificateError
@@ -103,7 +104,7 @@ def check_ropes(r: Ropes, *, full: bool = False) -> None:
     x = np.append(xs, xs[:1])
     y = np.append(ys, ys[:1])
     vis = np.ascontiguousarray(r.visible, dtype=np.bool_)
-    code, where, sense, on, und = C.certify(x, y, bool(r.input_ccw), H, vis, src, pos,
+    code, where, sense, on, und = kernel(C.certify, n)(x, y, bool(r.input_ccw), H, vis, src, pos,
                                             int(r.start), bool(full))
     if code != C.OK:
         fail(_WHY[int(code)].format(j=int(where), sense=("ccw", "cw")[int(sense)]))

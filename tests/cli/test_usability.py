@@ -50,16 +50,33 @@ def test_rich_table_never_truncates_numbers():
 
 
 def test_first_compile_says_so_once(tmp_path):
-    env = {"NUMBA_CACHE_DIR": str(tmp_path / "numba")}
+    """A small part on an empty numba cache runs interpreted: nothing is
+    compiled and nothing said.  Work that compiles says so once, in one line;
+    a warm cache and --quiet say nothing; all give the same output."""
+    env = {"NUMBA_CACHE_DIR": str(tmp_path / "numba"), "CONVEXROPE_JIT": "auto"}
+    small = _run(["ropes", "--example", "spiral"], env=env)
+    assert small.returncode == 0, small.stderr
+    assert b"compiling" not in small.stderr
+    env["CONVEXROPE_JIT"] = "compiled"
     cold = _run(["ropes", "--example", "spiral"], env=env)
     assert cold.returncode == 0, cold.stderr
-    assert b"compiling the numba kernels" in cold.stderr
+    assert cold.stderr.count(b"compiling the numba kernels") == 1
+    assert len(cold.stderr.strip().splitlines()) == 1
     warm = _run(["ropes", "--example", "spiral"], env=env)
     assert warm.returncode == 0 and b"compiling" not in warm.stderr
-    assert warm.stdout == cold.stdout
-    quiet = _run(["-q", "ropes", "--example", "spiral"], env={"NUMBA_CACHE_DIR": str(
-        tmp_path / "other")})
-    assert b"compiling" not in quiet.stderr
+    assert warm.stdout == cold.stdout == small.stdout
+
+
+def test_quiet_silences_the_compile_notice(monkeypatch):
+    from click.testing import CliRunner
+
+    from convexrope import config
+    from convexrope.cli import main
+
+    for args, routed in ((["-q", "ropes"], False), (["ropes"], True)):
+        monkeypatch.setattr(config, "_POLICY", config._Policy())
+        assert CliRunner().invoke(main, args).exit_code == 0
+        assert (config._POLICY.notice is not None) == routed
 
 
 @pytest.mark.parametrize("k", [-400, -60, 0, 60, 400])

@@ -20,6 +20,7 @@ import warnings
 from dataclasses import dataclass, field
 
 from .. import io as cio
+from ..config import jit_mode
 from ..core import ropes
 from ..grasp import Gripper, grasps
 from ..io import documents
@@ -315,6 +316,7 @@ def warm_up() -> float:
     """Compile (or load from numba's cache) the kernels of the polygon
     analysis once in this process; returns the seconds it took."""
     t0 = time.perf_counter()
-    g = grasps(ropes([(0, 0), (4, 0), (4, 3), (2, 1), (0, 3)]), Gripper())
-    len(g)
+    with jit_mode("compiled"):  # a batch is long work: never interpret
+        g = grasps(ropes([(0, 0), (4, 0), (4, 3), (2, 1), (0, 3)]), Gripper())
+        len(g)
     return time.perf_counter() - t0

@@ -23,6 +23,7 @@ import traceback
 import click
 
 from .. import io as cio
+from ..config import set_compile_notice
 from ..errors import (
     ConvexRopeError,
     InvalidPolygonError,
@@ -234,22 +235,19 @@ def _read_piped(data: bytes, inp, s: float) -> cio.ReadResult:
 
 
 def compile_notice() -> None:
-    """One line on standard error before the first analysis of an
-    installation, while numba compiles the kernels (tens of seconds, once:
-    later runs load them from the cache).  Nothing when they are cached."""
+    """Route the one-line compile notice of :func:`convexrope.config.kernel`
+    to standard error as a note (nothing with --quiet).  Small work runs the
+    kernels interpreted and compiles nothing; the note comes only when a
+    kernel must be compiled without numba's cache (tens of seconds, once)."""
     st = state()
-    if st.quiet or st.compile_noted:
+    if st.compile_noted:
         return
     st.compile_noted = True
-    try:
-        from ..core.rope_pass import rope_pass
+    set_compile_notice(None if st.quiet else _note)
 
-        index = rope_pass._cache._cache_file._index_path  # numba's cache index
-    except AttributeError:  # a numba without this layout, or NUMBA_DISABLE_JIT
-        return
-    if not os.path.exists(index):
-        say("note: compiling the numba kernels for their first use (once per installation "
-            "and numba cache; about 15-30 s)")
+
+def _note(message: str) -> None:
+    click.echo(f"note: {message}", err=True)
 
 
 def _bar_shown(items, total_vertices: int) -> bool:

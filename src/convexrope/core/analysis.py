@@ -11,7 +11,7 @@ import threading
 
 import numpy as np
 
-from ..config import PARALLEL_MIN_N
+from ..config import PARALLEL_MIN_N, kernel
 from ..errors import InvalidPolygonError
 from . import _assemble as A
 from . import raycast
@@ -175,9 +175,9 @@ def _analyse(prep: Prepared, threads: bool | None = None, certify: bool = False,
     # Sec. VI / heart.c: the CCW pass, and the CW pass as the CCW pass on the
     # mirrored (y -> -y), reversed polygon.
     (src_p, hull_p), (src_q, _) = _pair(
-        rope_pass, (prep.x, prep.y, st_ccw), (prep.xq, prep.yq, st_cw), threads
+        kernel(rope_pass, n), (prep.x, prep.y, st_ccw), (prep.xq, prep.yq, st_cw), threads
     )
-    corner = A.hull_corners(prep.x, prep.y, hull_p)
+    corner = kernel(A.hull_corners, n)(prep.x, prep.y, hull_p)
     if certify:
         why = ring_fault(prep.x, prep.y, hull_p[corner], order)
         if why is not None:
@@ -185,21 +185,21 @@ def _analyse(prep: Prepared, threads: bool | None = None, certify: bool = False,
                 f"the polygon cannot be simple: {why} (validate=True names the edges "
                 "that meet)"
             )
-    ccw, cw, vis, js = A.contacts(prep.x, prep.y, src_p, src_q)
+    ccw, cw, vis, js = kernel(A.contacts, n)(prep.x, prep.y, src_p, src_q)
     if engine == "paper":
         jq = (n - js) % n
         (kind_c, idx_c), (kind_w, idx_w) = _pair(
-            shoot_all,
+            kernel(shoot_all, n),
             (prep.x, prep.y, js, ccw[js], cw[js], st_sh),
             (prep.xq, prep.yq, jq, (n - cw[js]) % n, (n - ccw[js]) % n, st_sh2),
             threads,
         )
     else:
-        kind_c, idx_c, kind_w, idx_w = shoot_all_fast(
+        kind_c, idx_c, kind_w, idx_w = kernel(shoot_all_fast, n)(
             prep.x, prep.y, prep.xq, prep.yq, js, ccw[js], cw[js], raycast.LOCAL, st_sh
         )
     itype = np.int32 if n < 2**31 - 1 else np.int64
-    visible, sources, partial, hit_kind, hit_edge = A.compact(
+    visible, sources, partial, hit_kind, hit_edge = kernel(A.compact, n)(
         order, prep.input_ccw, ccw, cw, vis, js, kind_c, idx_c, kind_w, idx_w, itype
     )
     hb = order[hull_p].astype(itype)

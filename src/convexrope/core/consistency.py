@@ -42,7 +42,7 @@ arrays and never validate.
 
 from __future__ import annotations
 
-from ..config import jit
+from ..config import jit, kernel
 from .predicates import dot_xy, orient_xy
 from .rope_pass import _add_turn
 
@@ -127,7 +127,7 @@ _WHY = {
 def ring_fault(x, y, corners, order) -> str | None:
     """Why the ring cannot be simple, in the caller's numbering (``order``
     maps internal to caller indices), or ``None`` if every condition holds."""
-    code, where, value = ring_fault_kernel(x, y, corners)
+    code, where, value = kernel(ring_fault_kernel, x.shape[0])(x, y, corners)
     if code == OK:
         return None
     vertex = int(order[where]) if where >= 0 else -1

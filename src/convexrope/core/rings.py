@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..config import jit
+from ..config import jit, kernel
 from .predicates import orient_xy
 
 __all__ = ["point_in_ring"]
@@ -56,5 +56,6 @@ def point_in_ring(point, ring) -> bool:
     """
     r = np.asarray(ring, dtype=np.float64).reshape(-1, 2)
     p = np.asarray(point, dtype=np.float64).reshape(2)
-    return bool(_crossings_right(float(p[0]), float(p[1]),
-                                 np.ascontiguousarray(r[:, 0]), np.ascontiguousarray(r[:, 1])))
+    crossings = kernel(_crossings_right, len(r))
+    return bool(crossings(float(p[0]), float(p[1]),
+                          np.ascontiguousarray(r[:, 0]), np.ascontiguousarray(r[:, 1])))

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..config import MIN_RELATIVE_MAGNITUDE
+from ..config import MIN_RELATIVE_MAGNITUDE, kernel
 from ..errors import InvalidPolygonError
 from ._assemble import build_internal, scan_input
 from .predicates import orient_xy
@@ -149,7 +149,7 @@ def prepare(vertices, validate: bool = True) -> Prepared:
     py = np.ascontiguousarray(pts[:, 1])
     if n == 0:
         raise InvalidPolygonError("a polygon needs at least 3 distinct vertices, got 0")
-    bad, dup, amax, amin, k = scan_input(px, py)
+    bad, dup, amax, amin, k = kernel(scan_input, px.shape[0])(px, py)
     if bad >= 0:
         raise InvalidPolygonError(
             f"vertex {bad} has a non-finite coordinate {tuple(pts[bad].tolist())}: "
@@ -182,7 +182,7 @@ def prepare(vertices, validate: bool = True) -> Prepared:
     # whatever the tie-breaking in the caller's order).
     k = int(k)
     kp, kn = (k - 1) % n, (k + 1) % n
-    o = orient_xy(xs[kp], ys[kp], xs[k], ys[k], xs[kn], ys[kn])
+    o = kernel(orient_xy, 1)(xs[kp], ys[kp], xs[k], ys[k], xs[kn], ys[kn])
     if o == 0:
         raise InvalidPolygonError(
             f"vertices {kp}, {k}, {kn} are collinear at the extreme vertex {k}: the "
@@ -191,7 +191,7 @@ def prepare(vertices, validate: bool = True) -> Prepared:
     input_ccw = o > 0
     ar = np.arange(n, dtype=np.int64)
     order = (k + ar) % n if input_ccw else (k - ar) % n
-    x, y, xq, yq = build_internal(xs, ys, order)
+    x, y, xq, yq = kernel(build_internal, xs.shape[0])(xs, ys, order)
     inv = (1.0 / s1, 1.0 / s2)
     pts = np.ascontiguousarray(pts)
     for arr in (pts, order):
@@ -205,7 +205,7 @@ def prepare(vertices, validate: bool = True) -> Prepared:
 def simplicity_fault(prep: Prepared):
     """Run the exact simplicity sweep; the two offending caller edges or None."""
     n = prep.n
-    a, b = find_intersection(prep.x[:n], prep.y[:n])
+    a, b = kernel(find_intersection, n)(prep.x[:n], prep.y[:n])
     if a < 0:
         return None
     # internal edge e joins internal vertices e, e+1: the caller's edge index

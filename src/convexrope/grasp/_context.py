@@ -13,6 +13,7 @@ import weakref
 
 import numpy as np
 
+from ..config import kernel
 from ..core.analysis import ropes as _ropes
 from ..core.result import Ropes
 from . import _order as KO
@@ -117,7 +118,8 @@ class _Context:
         P = self.P
         s1, s2 = self.scale
         cs, ws = r.ccw_shadow, r.cw_shadow
-        cols = KS.build_surfaces(P, _shadow_data(cs, s1, s2), _shadow_data(ws, s1, s2))
+        build = kernel(KS.build_surfaces, self.n)
+        cols = build(P, _shadow_data(cs, s1, s2), _shadow_data(ws, s1, s2))
         sense = cols[2]
         head = cols[0]
         m = head.shape[0]
@@ -135,11 +137,11 @@ class _Context:
         X, Y = P.X, P.Y
         h, q = S.head, S.source
         fx, fy, tx, ty = X[h], Y[h], X[q], Y[q]
-        self.order = KO.sort_directions(fx, fy, tx, ty, False, 0.0, 0.0, 0.0, 0.0)
+        self.order = kernel(KO.sort_directions, m)(fx, fy, tx, ty, False, 0.0, 0.0, 0.0, 0.0)
         gid = np.empty(m, np.int64)
-        gid[self.order] = KO.direction_groups(fx, fy, tx, ty, self.order)
+        gid[self.order] = kernel(KO.direction_groups, m)(fx, fy, tx, ty, self.order)
         self.gid = gid
-        self.A = ArcData(*KS.vertex_arcs(P))
+        self.A = ArcData(*kernel(KS.vertex_arcs, self.n)(P))
         self._arc_rows = None
         self._bounds = {}
 
@@ -153,7 +155,7 @@ class _Context:
             srt = self.order
             srt_c = np.ascontiguousarray(srt[S.sense[srt] == CCW])
             srt_w = np.ascontiguousarray(srt[S.sense[srt] == CW])
-            lo, hi, cnt = KS.arc_ranges(self.P, S, A, srt_c, srt_w)
+            lo, hi, cnt = kernel(KS.arc_ranges, A.sense.shape[0])(self.P, S, A, srt_c, srt_w)
             target = np.concatenate([srt_c, srt_w])
             base = np.where(A.sense == CCW, srt_c.shape[0], 0)  # ccw arc: cw surfaces
             M = np.where(A.sense == CCW, srt_w.shape[0], srt_c.shape[0])

@@ -15,6 +15,8 @@ validate; the inner helpers take scalars and coordinate arrays.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ..config import jit
@@ -256,7 +258,7 @@ def _finish(F, t, PX, PY, r, ux, uy, base, offb, sgn, kind, lam_lo0, lam_h0, lam
     F[t, F_MY] = my
     F[t, F_PX] = rx + ts * ux + perp * nx
     F[t, F_PY] = ry + ts * uy + perp * ny
-    F[t, F_THETA] = np.arctan2(uy, ux)
+    F[t, F_THETA] = math.atan2(uy, ux)
     F[t, F_TMIN] = tmin - ref
     F[t, F_TMAX] = tmax - ref
     F[t, F_TSTAR] = ts - ref
@@ -272,7 +274,7 @@ def _finish(F, t, PX, PY, r, ux, uy, base, offb, sgn, kind, lam_lo0, lam_h0, lam
     F[t, F_MARGIN] = margin
     F[t, F_MISAL] = misal
     gap = -overlap if overlap < 0.0 else 0.0
-    fc = mu > 0.0 and (np.arctan2(gap, width) + 0.5 * misal < np.arctan(mu))
+    fc = mu > 0.0 and (math.atan2(gap, width) + 0.5 * misal < math.atan(mu))
     F[t, F_FC] = 1.0 if fc else 0.0
     q_center = 1.0 - coff
     if q_center < 0.0:
@@ -282,7 +284,7 @@ def _finish(F, t, PX, PY, r, ux, uy, base, offb, sgn, kind, lam_lo0, lam_h0, lam
     q_margin = 1.0 if margin == np.inf else margin / (margin + width)
     slack = tmax - tmin
     q_depth = 1.0 if slack == np.inf else slack / (slack + width)
-    q = 0.25 * (q_center + q_overlap + q_margin + q_depth) * np.cos(misal)
+    q = 0.25 * (q_center + q_overlap + q_margin + q_depth) * math.cos(misal)
     F[t, F_SCORE] = 0.5 * (1.0 if fc else 0.0) + 0.5 * q
     o0 = base
     o1 = base + offb
@@ -458,7 +460,7 @@ def evaluate(P, S, G, C, W, F, IN):
                     q += 1
                 c = pocket_length(pos, src_c[v], prv[v], nv) + pocket_length(
                     pos, nxt[v], src_w[v], nv)
-                if c > 16 and q > 2.0 * np.log2(c):
+                if c > 16 and q > 2.0 * math.log2(c):
                     G0, i0, G1, i1 = vertex_envelopes(P, v, W)
             vk, va, vb = vertex_end_arrays(X, Y, CX, CY, pos, order, nxt, prv, src_c, src_w,
                                            v, d0q, d0h, dirs0, seg0, G0, i0, dirs1, seg1,
@@ -554,7 +556,7 @@ def evaluate_tol(P, S, G, C, F, IN):
         lb = np.sqrt(bx * bx + by * by)
         bx /= lb
         by /= lb
-        misal = np.arctan2(abs(ax * by - ay * bx), ax * bx + ay * by)
+        misal = math.atan2(abs(ax * by - ay * bx), ax * bx + ay * by)
         ux = ax + bx
         uy = ay + by
         lu = np.sqrt(ux * ux + uy * uy)

@@ -35,7 +35,7 @@ import math
 
 import numpy as np
 
-from ..config import jit
+from ..config import jit, kernel
 from ._context import _ss_rows
 
 #: Added to every bound (scores are in [0, 1]; their float error is ~1e-15).
@@ -194,14 +194,16 @@ class Bounds:
         if self.ss is not None:
             rows, lo, cnt, cw = self.ss
             oj, oi = (np.empty(n, np.int64), np.empty(n, np.int64)) if fill else (e, e)
-            k = ss_bins(rows, lo, cnt, cw, *self.srf, 1.0 / self.radius, self.mu, fill, klo, khi,
-                        self.bins_ss, hist, oj, oi)
+            bins = kernel(ss_bins, rows.shape[0])
+            k = bins(rows, lo, cnt, cw, *self.srf, 1.0 / self.radius, self.mu, fill, klo, khi,
+                     self.bins_ss, hist, oj, oi)
             out.append(("ss", rows[oi[:k]], cw[oj[:k]]) if fill else None)
         if self.sv is not None:
             vx, vy, lo, cnt, target, v, t = self.sv
             oj, oi = (np.empty(n, np.int64), np.empty(n, np.int64)) if fill else (e, e)
-            k = sv_bins(vx, vy, lo, cnt, *t, 1.0 / self.radius, self.mu, fill, klo, khi,
-                        self.bins_sv, hist, oj, oi)
+            bins = kernel(sv_bins, vx.shape[0])
+            k = bins(vx, vy, lo, cnt, *t, 1.0 / self.radius, self.mu, fill, klo, khi,
+                     self.bins_sv, hist, oj, oi)
             out.append(("sv", target[oj[:k]], v[oi[:k]]) if fill else None)
         return out
 

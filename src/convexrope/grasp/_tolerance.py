@@ -22,7 +22,7 @@ from fractions import Fraction
 
 import numpy as np
 
-from ..config import jit
+from ..config import jit, kernel
 from . import codes as K
 from ._context import _Context
 
@@ -138,10 +138,11 @@ def contact_sets(ctx: _Context, F: np.ndarray, IN: np.ndarray, tol: float) -> li
     X, Y = ctx.P.X, ctx.P.Y
     start = np.zeros(2 * k + 1, np.int64)
     out = np.empty(0, np.int64)
-    near_line(X, Y, A, H, Q, ox, oy, ux, uy, dmax, tol_s, False, start, out)
+    near = kernel(near_line, ox.shape[0])
+    near(X, Y, A, H, Q, ox, oy, ux, uy, dmax, tol_s, False, start, out)
     np.cumsum(start, out=start)
     out = np.empty(int(start[-1]), np.int64)
-    near_line(X, Y, A, H, Q, ox, oy, ux, uy, dmax, tol_s, True, start, out)
+    near(X, Y, A, H, Q, ox, oy, ux, uy, dmax, tol_s, True, start, out)
     res = []
     m = ctx.m
     for r in range(k):

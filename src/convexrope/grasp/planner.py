@@ -21,6 +21,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ..config import kernel
 from . import _evaluate as KE
 from . import _tolerance as KT
 from . import codes as K
@@ -163,9 +164,9 @@ def _evaluate(ctx: _Context, gripper: Gripper, kinds: tuple, mode, a, b):
     G = _gripper_data(scaled, kinds)
     C = Candidates(surface=a, other=b, vertex=np.full(N, mode == "sv"))
     if mode == "tol":
-        KE.evaluate_tol(ctx.P, ctx.S, G, C, F, IN)
+        kernel(KE.evaluate_tol, N)(ctx.P, ctx.S, G, C, F, IN)
     else:
-        KE.evaluate(ctx.P, ctx.S, G, C, envelope_work(ctx.n), F, IN)
+        kernel(KE.evaluate, N)(ctx.P, ctx.S, G, C, envelope_work(ctx.n), F, IN)
         if (IN[:, K.I_STATUS] == K.UNDECIDED).any():
             resolve(ctx, scaled, a, IN)
     keep = IN[:, K.I_STATUS] == K.FEASIBLE
