@@ -40,7 +40,9 @@ LIBRARY = ("import convexrope, time; t = time.perf_counter(); "
 
 
 def _env(cache: str, mode: str | None) -> dict:
-    env = {k: v for k, v in os.environ.items() if k != "CONVEXROPE_JIT"}
+    # byte-compiled modules, as pip installs them
+    env = {k: v for k, v in os.environ.items()
+           if k not in ("CONVEXROPE_JIT", "PYTHONDONTWRITEBYTECODE")}
     env["NUMBA_CACHE_DIR"] = cache
     env["PYTHONPATH"] = str(ROOT / "src")
     if mode:
@@ -134,6 +136,7 @@ def main(argv=None):
     ap.add_argument("--quick", action="store_true")
     args = ap.parse_args(argv)
     print(f"load average {os.getloadavg()[0]:.2f}")
+    subprocess.run([sys.executable, "-m", "compileall", "-q", str(ROOT / "src")], check=True)
     print("whole commands, median of", args.runs, "(seconds):")
     cmd_rows = commands(args.runs, args.quick)
     print("library:")

@@ -6,13 +6,20 @@ and never ``fastmath`` (it reassociates the error-free transformations of
 :mod:`convexrope.core.predicates` and silently breaks them).  Kernels are
 module-level functions: a kernel made by a factory, or one that takes a
 function, never hits numba's cache.
+
+Shells call kernels through :func:`kernel`, which runs a kernel not yet
+compiled as its interpreted twin while that is cheaper than compiling it
+(see "Compile only what a call needs" below and ``docs/architecture.md``);
+numba is imported only when the first kernel is compiled.
 """
 
 from __future__ import annotations
 
 import contextlib
-
-from numba import njit
+import functools
+import os
+import sys
+import threading
 
 __all__ = ["jit", "PARALLEL_MIN_N", "MIN_RELATIVE_MAGNITUDE", "DEFAULT_TOLERANCE",
            "MAX_NESTING", "FLATTEN_POINTS_PER_BYTE", "FLATTEN_MIN_POINTS", "MAX_CSV_FIELD",
@@ -61,15 +68,102 @@ def jit(func=None, /, **options):
     """``numba.njit`` with the package's policy: ``cache=True``, no fastmath.
 
     Use as ``@jit`` or ``@jit(nogil=True)`` / ``@jit(inline="always")``.
-    ``fastmath``, ``cache`` and ``parallel`` cannot be set.
+    ``fastmath``, ``cache`` and ``parallel`` cannot be set.  Until a kernel
+    has to be compiled, numba is not even imported: the kernel is a
+    :class:`Kernel`, which becomes a numba dispatcher everywhere at once the
+    first time any kernel is compiled (:func:`compiled`).
     """
     bad = [k for k in options if k in _FORBIDDEN]
     if bad:
         raise TypeError(f"the JIT policy fixes {', '.join(bad)}; do not pass it")
     options["cache"] = True
-    if func is None:
-        return njit(**options)
-    return njit(**options)(func)
+
+    def make(f):
+        if _NUMBA.disabled:  # numba's own switch: plain Python functions
+            return f
+        if _NUMBA.njit is not None:
+            return _NUMBA.njit(**options)(f)
+        k = Kernel(f, options)
+        _NUMBA.lazy.append(k)
+        return k
+
+    return make if func is None else make(func)
+
+
+class Kernel:
+    """A kernel before numba is needed: its Python function and its options.
+
+    Calling it, or asking it for a numba attribute (``signatures``,
+    ``overloads``, ...), makes every kernel a dispatcher (:func:`compiled`)
+    and forwards to its own.
+    """
+
+    def __init__(self, func, options):
+        self.py_func = func
+        self.options = options
+        self.dispatcher = None
+        functools.update_wrapper(self, func)
+
+    def __call__(self, *args):
+        return compiled(self)(*args)
+
+    def __getattr__(self, name):
+        if name.startswith("__") or name in ("py_func", "options", "dispatcher"):
+            raise AttributeError(name)
+        return getattr(compiled(self), name)
+
+    def __reduce__(self):
+        return (_by_name, (self.py_func.__module__, self.py_func.__qualname__))
+
+    def __repr__(self):
+        return f"<convexrope kernel {self.py_func.__module__}.{self.py_func.__qualname__}>"
+
+
+def _by_name(module: str, name: str):
+    import importlib
+
+    return getattr(importlib.import_module(module), name)
+
+
+class _Numba:
+    """numba, once imported, and the kernels made before."""
+
+    def __init__(self):
+        self.njit = None
+        self.lazy: list[Kernel] = []
+        self.lock = threading.Lock()
+        self.disabled = os.environ.get("NUMBA_DISABLE_JIT", "0").strip() not in ("", "0")
+
+
+_NUMBA = _Numba()
+
+
+def compiled(k):
+    """The numba dispatcher of the kernel ``k`` (a :class:`Kernel` or a
+    dispatcher already).  The first call imports numba, makes a dispatcher
+    of every kernel and puts it in place of the :class:`Kernel` in every
+    module of the package, so that kernels compiled later find each other
+    as numba expects; nothing is compiled until a dispatcher is called."""
+    if not isinstance(k, Kernel):
+        return k
+    if k.dispatcher is None:
+        with _NUMBA.lock:
+            if _NUMBA.njit is None:
+                from numba import njit
+
+                for lk in _NUMBA.lazy:
+                    lk.dispatcher = njit(**lk.options)(lk.py_func)
+                for name, mod in list(sys.modules.items()):
+                    if mod is None or not (name == __package__
+                                           or name.startswith(__package__ + ".")):
+                        continue
+                    g = vars(mod)
+                    for key, v in list(g.items()):
+                        if isinstance(v, Kernel) and v.dispatcher is not None:
+                            g[key] = v.dispatcher
+                _NUMBA.njit = njit
+                _NUMBA.lazy = []
+    return k.dispatcher
 
 
 # ---------------------------------------------------------------------------
@@ -174,18 +268,26 @@ def set_compile_notice(fn) -> None:
     _POLICY.notice = fn
 
 
-def _is_cached(disp) -> bool:
-    """Whether numba's on-disk cache has an index for ``disp``."""
-    import os
-
+def _is_cached(k) -> bool:
+    """Whether numba's on-disk cache has an index for the kernel ``k``."""
     try:
-        return os.path.exists(disp._cache._cache_file._index_path)
-    except AttributeError:  # another numba layout: assume the worst
+        return os.path.exists(compiled(k)._cache._cache_file._index_path)
+    except AttributeError:  # another numba layout, or NUMBA_DISABLE_JIT
         return False
 
 
-def interpreted(disp):
-    """The pure-Python twin of the kernel ``disp``: its own function, whose
+def _is_kernel(v) -> bool:
+    if isinstance(v, Kernel):
+        return True
+    if _NUMBA.njit is None:
+        return False
+    from numba.core.dispatcher import Dispatcher
+
+    return isinstance(v, Dispatcher)
+
+
+def interpreted(k):
+    """The pure-Python twin of the kernel ``k``: its own function, whose
     calls to other kernels go to their twins (so nothing is compiled).
 
     A twin's globals are a copy of its module's, taken on first use, with
@@ -193,9 +295,9 @@ def interpreted(disp):
     """
     import types
 
-    twin = _TWINS.get(id(disp))
+    f = getattr(k, "py_func", k)
+    twin = _TWINS.get(id(f))
     if twin is None:
-        f = disp.py_func
         g = f.__globals__
         ns = _NAMESPACES.get(g["__name__"])
         fill = ns is None
@@ -204,13 +306,11 @@ def interpreted(disp):
         twin = types.FunctionType(f.__code__, ns, f.__name__, f.__defaults__, f.__closure__)
         twin.__kwdefaults__ = f.__kwdefaults__
         twin.__doc__ = f.__doc__
-        _TWINS[id(disp)] = twin
+        _TWINS[id(f)] = twin
         if fill:  # after registering: kernels of one module call each other
-            from numba.core.dispatcher import Dispatcher
-
-            for k, v in g.items():
-                if isinstance(v, Dispatcher):
-                    ns[k] = interpreted(v)
+            for key, v in g.items():
+                if _is_kernel(v):
+                    ns[key] = interpreted(v)
     return twin
 
 
@@ -227,37 +327,42 @@ def _timed(twin):
     return run
 
 
-def kernel(disp, work: int):
-    """The kernel ``disp`` to call for ``work`` units of work: the compiled
+def kernel(k, work: int):
+    """The kernel ``k`` to call for ``work`` units of work: the compiled
     kernel, or its interpreted twin while that is cheaper (see above).
 
     The first kernel that must be compiled in a process without numba's
     cache gives one line on standard error (:func:`set_compile_notice`).
     """
-    if getattr(disp, "py_func", None) is None:  # NUMBA_DISABLE_JIT: a plain function
-        return disp
     mode = _POLICY.current()
     if mode == "compiled":
-        return _compiled(disp)
+        return _compiled(k)
     if mode == "interpreted":
-        return interpreted(disp)
-    if disp.overloads:
-        return disp
-    cached = _is_cached(disp)
-    budget = INTERPRET_BUDGET_CACHED if cached else INTERPRET_BUDGET_COLD
-    if _POLICY.spent + work * INTERPRETED_SECONDS_PER_WORK <= budget:
-        return _timed(interpreted(disp))
-    return _compiled(disp, cached)
+        return interpreted(k)
+    d = k.dispatcher if isinstance(k, Kernel) else k
+    if d is not None:
+        if getattr(d, "overloads", None) is None:  # NUMBA_DISABLE_JIT: a plain function
+            return d
+        if d.overloads:
+            return d
+    need = _POLICY.spent + work * INTERPRETED_SECONDS_PER_WORK
+    if need <= INTERPRET_BUDGET_CACHED:  # cheaper than loading: numba is not needed
+        return _timed(interpreted(k))
+    cached = _is_cached(k)
+    if need <= (INTERPRET_BUDGET_CACHED if cached else INTERPRET_BUDGET_COLD):
+        return _timed(interpreted(k))
+    return _compiled(k, cached)
 
 
-def _compiled(disp, cached: bool | None = None):
-    if not _POLICY.noted and not disp.overloads:
+def _compiled(k, cached: bool | None = None):
+    d = compiled(k)
+    if not _POLICY.noted and getattr(d, "overloads", None) == {}:
         if cached is None:
-            cached = _is_cached(disp)
+            cached = _is_cached(k)
         if not cached:
             _POLICY.noted = True
             if _POLICY.notice is not None:
                 _POLICY.notice(
                     "compiling the numba kernels for large work (once per installation "
                     "and numba cache; about 30-60 s)")
-    return disp
+    return d
