@@ -11,7 +11,7 @@ Part 2 times ``ropes()`` and ``grasps()`` in one process, interpreted and
 compiled (warm), on random stars, and prints microseconds per vertex: the
 rates behind ``config.INTERPRETED_SECONDS_PER_WORK``.
 
-    python benchmarks/bench_start.py [--runs 3] [--quick]
+    python benchmarks/bench_start.py [--runs 3] [--compiled-runs 1] [--quick]
 """
 
 from __future__ import annotations
@@ -34,9 +34,9 @@ COMMANDS = {
     "convexrope grasps --top 5": ["grasps", "--top", "5"],
     "convexrope demo": ["demo", "-o", "{tmp}/demo.png"],
 }
-LIBRARY = ("import convexrope, time; t = time.perf_counter(); "
-           "convexrope.ropes(convexrope.examples.EXAMPLES['bracket']); "
-           "print(time.perf_counter() - t)")
+LIBRARY = ("import time; t = time.perf_counter(); import convexrope; "
+           "from convexrope.examples import EXAMPLES; t1 = time.perf_counter(); "
+           "convexrope.ropes(EXAMPLES['bracket']); print(t1 - t, time.perf_counter() - t1)")
 
 
 def _env(cache: str, mode: str | None) -> dict:
@@ -56,13 +56,13 @@ def _time(argv, env) -> float:
     return time.perf_counter() - t0
 
 
-def commands(runs: int, quick: bool) -> list[tuple]:
+def commands(runs: int, quick: bool, compiled_runs: int) -> list[tuple]:
     rows = []
     cmds = dict(list(COMMANDS.items())[:1]) if quick else COMMANDS
     for label, args in cmds.items():
         for mode in (None, "compiled"):
             cold, warm = [], []
-            for _ in range(runs):
+            for _ in range(runs if mode is None else compiled_runs):
                 with tempfile.TemporaryDirectory() as tmp:
                     argv = [sys.executable, "-m", "convexrope",
                             *(a.format(tmp=tmp) for a in args)]
@@ -81,17 +81,19 @@ def commands(runs: int, quick: bool) -> list[tuple]:
 def library(runs: int) -> list[tuple]:
     rows = []
     for mode in (None, "compiled"):
-        firsts = []
+        imports, firsts = [], []
         for _ in range(runs):
             with tempfile.TemporaryDirectory() as tmp:
                 subprocess.run([sys.executable, "-c", LIBRARY], env=_env(tmp, "compiled"),
                                check=True, capture_output=True)
                 p = subprocess.run([sys.executable, "-c", LIBRARY], env=_env(tmp, mode),
                                    check=True, capture_output=True, text=True)
-                firsts.append(float(p.stdout))
-        rows.append((mode or "auto", statistics.median(firsts)))
-        print(f"  first ropes() in a warm process, {mode or 'auto'}: {rows[-1][1]:.3f} s",
-              flush=True)
+                t_import, t_first = map(float, p.stdout.split())
+                imports.append(t_import)
+                firsts.append(t_first)
+        rows.append((mode or "auto", statistics.median(imports), statistics.median(firsts)))
+        print(f"  warm numba cache, {mode or 'auto'}: import convexrope {rows[-1][1]:.3f} s, "
+              f"first ropes() {rows[-1][2]:.3f} s", flush=True)
     return rows
 
 
@@ -133,12 +135,16 @@ def rates(quick: bool) -> list[tuple]:
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--runs", type=int, default=3)
+    ap.add_argument("--compiled-runs", type=int, default=1,
+                    help="runs under CONVEXROPE_JIT=compiled (each compiles for tens of seconds)")
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--skip-commands", action="store_true", help="only the library parts")
     args = ap.parse_args(argv)
     print(f"load average {os.getloadavg()[0]:.2f}")
     subprocess.run([sys.executable, "-m", "compileall", "-q", str(ROOT / "src")], check=True)
     print("whole commands, median of", args.runs, "(seconds):")
-    cmd_rows = commands(args.runs, args.quick)
+    cmd_rows = [] if args.skip_commands else commands(args.runs, args.quick,
+                                                      args.compiled_runs)
     print("library:")
     lib_rows = library(args.runs)
     print("interpreted against compiled:")
@@ -149,8 +155,9 @@ def main(argv=None):
     for label, mode, cold, warm in cmd_rows:
         print(f"| `{label}` | {mode} | {cold:.2f} s | {warm:.2f} s |")
     print()
-    for mode, t in lib_rows:
-        print(f"first `ropes()` of a process, {mode}: {t * 1e3:.1f} ms")
+    for mode, ti, t in lib_rows:
+        print(f"warm numba cache, {mode}: `import convexrope` {ti * 1e3:.0f} ms, "
+              f"first `ropes()` {t * 1e3:.1f} ms")
     print()
     print("| n | ropes interpreted | ropes compiled | grasps top 10 interpreted | compiled |")
     print("| ---: | ---: | ---: | ---: | ---: |")
