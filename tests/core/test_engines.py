@@ -125,3 +125,23 @@ def test_full_certificate_catches_a_source_behind_an_edge():
 def test_unknown_engine_is_refused():
     with pytest.raises(ValueError, match="engine must be one of"):
         convexrope.ropes([(0, 0), (1, 0), (0, 1)], engine="nope")
+
+
+@pytest.mark.parametrize("gen", ["star", "grid_walk", "degenerate"])
+def test_two_threads_give_what_one_gives(gen, threshold):
+    """Large polygons split the shadow shooting in two halves on two threads:
+    the same result as one thread (forced here on small polygons)."""
+    from convexrope.core.analysis import _analyse
+    from convexrope.core.validate import prepare
+
+    for k in range(40):
+        R = random.Random(f"threads-{gen}-{k}")
+        prep = prepare(G.reorient(R, GENERATORS[gen](R)))
+        a, b = _analyse(prep, threads=False), _analyse(prep, threads=True)
+        assert [f for f in _FIELDS
+                if not np.array_equal(getattr(a, f), getattr(b, f), equal_nan=True)] == []
+        assert a.stats == b.stats
+        for sense in ("ccw", "cw"):
+            sa, sb = a.shadow(sense), b.shadow(sense)
+            assert all(np.array_equal(getattr(sa, f), getattr(sb, f), equal_nan=True)
+                       for f in sa._fields)

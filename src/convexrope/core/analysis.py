@@ -195,9 +195,19 @@ def _analyse(prep: Prepared, threads: bool | None = None, certify: bool = False,
             threads,
         )
     else:
-        kind_c, idx_c, kind_w, idx_w = kernel(shoot_all_fast, n)(
-            prep.x, prep.y, prep.xq, prep.yq, js, ccw[js], cw[js], raycast.LOCAL, st_sh
-        )
+        shoot = kernel(shoot_all_fast, n)
+        sj, s2j = ccw[js], cw[js]
+        m = js.shape[0]
+        kind_c, idx_c, kind_w, idx_w = (np.empty(m, np.int64) for _ in range(4))
+        # with threads: the contacts in two halves on two threads (each
+        # builds a box tree only if one of its pockets is long)
+        h = m // 2 if threads else m
+        _pair(shoot,
+              (prep.x, prep.y, prep.xq, prep.yq, js[:h], sj[:h], s2j[:h], raycast.LOCAL,
+               st_sh, kind_c[:h], idx_c[:h], kind_w[:h], idx_w[:h]),
+              (prep.x, prep.y, prep.xq, prep.yq, js[h:], sj[h:], s2j[h:], raycast.LOCAL,
+               st_sh2, kind_c[h:], idx_c[h:], kind_w[h:], idx_w[h:]),
+              threads)
     itype = np.int32 if n < 2**31 - 1 else np.int64
     visible, sources, partial, hit_kind, hit_edge = kernel(A.compact, n)(
         order, prep.input_ccw, ccw, cw, vis, js, kind_c, idx_c, kind_w, idx_w, itype

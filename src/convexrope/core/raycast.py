@@ -388,7 +388,7 @@ def _pocket(x, y, j, s, s2):
 
 
 @jit(nogil=True)
-def shoot_all_fast(x, y, xq, yq, js, ss, s2s, local, stats):
+def shoot_all_fast(x, y, xq, yq, js, ss, s2s, local, stats, kind_c, idx_c, kind_w, idx_w):
     """Both senses' shadows of the contacts ``js`` (internal numbering) with
     CCW sources ``ss`` and CW sources ``s2s``, exactly as the paper engine's
     two :func:`~convexrope.core.shooting.shoot_all` calls give them: the CCW
@@ -400,16 +400,14 @@ def shoot_all_fast(x, y, xq, yq, js, ss, s2s, local, stats):
     tree of the internal polygon, built on first need and shared by both
     senses (the CW ray is mapped back to the internal polygon).
 
-    Returns ``(kind_ccw, index_ccw, kind_cw, index_cw)``.
+    Fills ``kind_c, idx_c, kind_w, idx_w`` (int64, one entry per contact:
+    the hit kind and index of each sense), so that two threads can fill two
+    halves of the same arrays.
     """
     n = x.shape[0] - 1
     box = np.empty((0, 6))
     stack = np.empty(2 * 64 + 4, np.int64)
     m = js.shape[0]
-    kind_c = np.empty(m, np.int64)
-    idx_c = np.empty(m, np.int64)
-    kind_w = np.empty(m, np.int64)
-    idx_w = np.empty(m, np.int64)
     examined = 0
     for q in range(m):
         t = js[q]
@@ -452,4 +450,3 @@ def shoot_all_fast(x, y, xq, yq, js, ss, s2s, local, stats):
                 kind_w[q] = k
                 idx_w[q] = i
     stats[STAT_POCKET] += examined
-    return kind_c, idx_c, kind_w, idx_w
