@@ -364,5 +364,5 @@ def _compiled(k, cached: bool | None = None):
             if _POLICY.notice is not None:
                 _POLICY.notice(
                     "compiling the numba kernels for large work (once per installation "
-                    "and numba cache; about 30-60 s)")
+                    "and numba cache; about 30 s, 70 s with the grasp kernels)")
     return d
