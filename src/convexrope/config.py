@@ -363,6 +363,6 @@ def _compiled(k, cached: bool | None = None):
             _POLICY.noted = True
             if _POLICY.notice is not None:
                 _POLICY.notice(
-                    "compiling the numba kernels for large work (once per installation "
-                    "and numba cache; about 30 s, 70 s with the grasp kernels)")
+                    "compiling the numba kernels (once per installation "
+                    "and numba cache; about 20 s, 50 s with the grasp kernels)")
     return d

@@ -23,7 +23,7 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 from paths import SRC
 
-from convexrope.core.simple import find_intersection
+from convexrope.core.simple import _lex_order, find_intersection, find_intersection_ordered
 
 ULP = 2.0**-53  # half the spacing of the floats in [0.5, 1)
 
@@ -517,3 +517,15 @@ def test_disable_jit_subprocess():
             assert brute_simple(exact)
         else:
             assert pair_illegal(exact, *res)
+
+
+@_SETTINGS
+@given(st.lists(st.tuples(st.integers(0, 4), st.integers(0, 4)), min_size=3, max_size=12))
+def test_numpy_lexsort_is_the_sweep_order(points):
+    """The shell passes ``np.lexsort((y, x))``: the same stable order as the
+    kernel's own merge sort, ties included, so both give the same pair."""
+    a = np.asarray(points, dtype=np.float64)
+    x, y = np.ascontiguousarray(a[:, 0]), np.ascontiguousarray(a[:, 1])
+    order = np.lexsort((y, x))
+    assert order.tolist() == _lex_order(x, y).tolist()
+    assert find_intersection_ordered(x, y, order) == find_intersection(x, y)

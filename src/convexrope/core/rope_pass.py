@@ -300,6 +300,9 @@ def _grow_stack(hul, ang, sp):
     cap = 2 * hul.shape[0]
     h2 = np.empty(cap, np.int64)
     a2 = np.zeros(cap, np.int64)
-    h2[: sp + 1] = hul[: sp + 1]
-    a2[: sp + 1] = ang[: sp + 1]
+    # element by element: a slice assignment makes numba compile its shape
+    # check and error message (about 2.5 s of the first compile)
+    for k in range(sp + 1):
+        h2[k] = hul[k]
+        a2[k] = ang[k]
     return h2, a2, cap

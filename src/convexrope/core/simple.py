@@ -558,13 +558,26 @@ def find_intersection(x, y):
     correct.  The pair returned is the first illegal pair met by the sweep,
     which need not be the first in any other sense.
     """
+    if x.shape[0] < 3:
+        raise ValueError("find_intersection needs at least 3 vertices")
+    if y.shape[0] != x.shape[0]:
+        raise ValueError("x and y must have the same length")
+    return find_intersection_ordered(x, y, _lex_order(x, y))
+
+
+@jit(nogil=True)
+def find_intersection_ordered(x, y, order):
+    """:func:`find_intersection`, given the lexicographic order of the
+    vertices (``np.lexsort((y, x))``, which is :func:`_lex_order`'s stable
+    order).  The shell computes that order with numpy, so that a first
+    compile does not compile numba's merge sort (about 3 s)."""
     n = x.shape[0]
     if n < 3:
         raise ValueError("find_intersection needs at least 3 vertices")
     if n > _MAX_N:
         raise ValueError("find_intersection supports fewer than 2**31 vertices")
-    if y.shape[0] != n:
-        raise ValueError("x and y must have the same length")
+    if y.shape[0] != n or order.shape[0] != n:
+        raise ValueError("x, y and order must have the same length")
 
     # 1. Degenerate (zero-length) edges.
     for k in range(n):
@@ -575,7 +588,6 @@ def find_intersection(x, y):
     # 2. Lexicographic order and ranks.  Coincident vertices u, w are not
     #    consecutive (step 1), so edges u and w are not consecutive either,
     #    and both contain the common point.
-    order = _lex_order(x, y)
     rank = np.empty(n, dtype=np.int64)
     for t in range(n):
         v = order[t]

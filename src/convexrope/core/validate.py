@@ -28,7 +28,7 @@ from ..config import MIN_RELATIVE_MAGNITUDE, kernel
 from ..errors import InvalidPolygonError
 from ._assemble import build_internal, scan_input
 from .predicates import orient_xy
-from .simple import find_intersection
+from .simple import find_intersection_ordered
 
 
 @dataclass(frozen=True)
@@ -205,7 +205,8 @@ def prepare(vertices, validate: bool = True) -> Prepared:
 def simplicity_fault(prep: Prepared):
     """Run the exact simplicity sweep; the two offending caller edges or None."""
     n = prep.n
-    a, b = kernel(find_intersection, n)(prep.x[:n], prep.y[:n])
+    x, y = prep.x[:n], prep.y[:n]
+    a, b = kernel(find_intersection_ordered, n)(x, y, np.lexsort((y, x)))
     if a < 0:
         return None
     # internal edge e joins internal vertices e, e+1: the caller's edge index
