@@ -1,0 +1,456 @@
+"""The rope pass of :mod:`.rope_pass` with logarithmic jumps (the default engine).
+
+:func:`rope_pass_fast` makes exactly the decisions of
+:func:`convexrope.core.rope_pass.rope_pass` (same sources, same hull, same
+killed records), but it replaces two of its linear loops by searches when
+the stretch they walk is a *convex run*: a path of stack entries that turns
+left or goes straight at every vertex, by less than pi in total.
+
+* **Popping.**  "Test for right turn" pops the top while ``i`` lies strictly
+  right of the line of the top path segment.  Inside a convex run the
+  segments that see ``i`` strictly on their right are consecutive (Lemma 1
+  in ``docs/algorithm.md``), so the pops inside one run are found by a
+  binary search.
+* **Re-pushing (Fig. 9 case A).**  Entries popped from the stack stay in its
+  array above the top (a *ghost*).  The most-CW chain that case A walks from
+  the top is exactly that ghost as long as nothing was linked to or
+  unlinked from its vertices (the ghost bookkeeping below); its path angles
+  are still right because the entries below it did not change.  Along a
+  convex run of the ghost the walk is jumped over by a galloping search for
+  the first segment that sees ``i`` on its right (case A ends there), after
+  certifying that neither case B nor case C can fire on the skipped
+  vertices: case B is a property of the entry alone (a prefix count of
+  "concave" entries), case C cannot fire when every skipped vertex lies
+  strictly on one side of the line ``(i-1, i)``, which inside a convex run
+  is decided exactly from the ends and one turning point (Lemma 2).
+
+Whatever cannot be certified is walked one step at a time as the paper
+does, so the result is the paper pass's result on every polygon; only the
+counters differ (``stats``: a jump counts as one push and one patch
+iteration, its predicate evaluations count as tests).
+
+Section, step and figure numbers refer to Peshkin and Sanderson 1986.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..config import jit
+from .predicates import cross_xy, dot_xy, orient_xy
+from .rope_pass import STAT_PATCHES, STAT_PUSHES, STAT_TESTS, STAT_TURNS, _add_turn, _turn
+from .rope_pass import _line_meets_segment as _xs
+
+#: shortest ghost worth a galloping search and shortest run worth a binary
+#: pop (the tests also run with 2, so that every search path is exercised)
+JUMP_MIN = 6
+
+
+@jit
+def _run_start(x, y, hul, conv, p):
+    """Start of the convex run ending at stack position ``p``, from that of
+    ``p - 1``: the run ``conv[p] .. p`` turns left or goes straight on at
+    every interior vertex, and by less than pi from its first segment to its
+    last."""
+    if p <= 2:
+        return 1
+    k = hul[p - 2]
+    j = hul[p - 1]
+    v = hul[p]
+    o = orient_xy(x[k], y[k], x[j], y[j], x[v], y[v])
+    if o < 0 or (o == 0 and dot_xy(x[k], y[k], x[j], y[j], x[j], y[j], x[v], y[v]) < 0):
+        return p - 1
+    b = conv[p - 1]
+    if b == p - 2:
+        return b  # two segments turning left (or straight on) by less than pi
+    a0 = hul[b]
+    a1 = hul[b + 1]
+    c = cross_xy(x[a0], y[a0], x[a1], y[a1], x[j], y[j], x[v], y[v])
+    if c > 0 or (c == 0 and dot_xy(x[a0], y[a0], x[a1], y[a1], x[j], y[j], x[v], y[v]) > 0):
+        return b
+    return p - 1
+
+
+@jit
+def _conv_at(x, y, hul, conv, p):
+    """``conv[p]``, computed on first use (0 marks an entry not yet computed;
+    each written entry is computed at most once)."""
+    k = p
+    while conv[k] == 0:
+        k -= 1
+    for m in range(k + 1, p + 1):
+        conv[m] = _run_start(x, y, hul, conv, m)
+    return conv[p]
+
+
+@jit
+def _right(x, y, hul, p, ix, iy):
+    """Whether ``i`` lies strictly right of the stack segment ending at ``p``."""
+    k = hul[p - 1]
+    j = hul[p]
+    return orient_xy(x[k], y[k], x[j], y[j], ix, iy) < 0
+
+
+@jit
+def _side(x, y, h, i, v, s):
+    """``s`` times the side of vertex ``v`` of the line ``(h, i)``."""
+    return s * orient_xy(x[h], y[h], x[i], y[i], x[v], y[v])
+
+
+@jit
+def _inc(x, y, hul, h, i, k, s):
+    """``s`` times the sign of the change of that side along segment ``k``."""
+    a = hul[k - 1]
+    b = hul[k]
+    return s * cross_xy(x[h], y[h], x[i], y[i], x[a], y[a], x[b], y[b])
+
+
+@jit
+def _one_side(x, y, hul, base, q, h, i, s):
+    """Whether ``hul[base..q]`` (a convex run) lies strictly on side ``s`` of
+    the line ``(h, i)``, given that ``hul[base]`` does (Lemma 2)."""
+    if q == base:
+        return True
+    if _side(x, y, h, i, hul[q], s) <= 0:
+        return False
+    if _inc(x, y, hul, h, i, base + 1, s) >= 0 or _inc(x, y, hul, h, i, q, s) <= 0:
+        return True
+    lo = base + 1  # decreasing there
+    hi = q  # increasing there
+    while hi - lo > 1:
+        mid = (lo + hi) >> 1
+        if _inc(x, y, hul, h, i, mid, s) >= 0:
+            hi = mid
+        else:
+            lo = mid
+    return _side(x, y, h, i, hul[hi - 1], s) > 0
+
+
+@jit
+def _gallop(x, y, hul, conv, nb, base, top, i):
+    """The last ghost position ``q`` (``base <= q <= top``) up to which Fig. 9
+    case A provably pushes every ghost entry for vertex ``i``; ``base`` when
+    nothing can be certified.  Returns ``(q, predicate evaluations)``."""
+    ix = x[i]
+    iy = y[i]
+    tests = 1
+    if _conv_at(x, y, hul, conv, base + 2) > base or _right(x, y, hul, base + 1, ix, iy):
+        return base, tests  # a run of one segment, or case A stops at once
+    # the convex run through base + 1 (conv is non-decreasing along the ghost)
+    lo = base + 2
+    hi = top
+    if _conv_at(x, y, hul, conv, hi) > base:
+        while hi - lo > 1:
+            mid = (lo + hi) >> 1
+            if conv[mid] <= base:
+                lo = mid
+            else:
+                hi = mid
+        hi = lo
+    qrun = hi
+    # galloping search for a segment seeing i on its right (Lemma 1)
+    prev = base + 1
+    t = 2
+    found = -1
+    while True:
+        p = base + t
+        if p > qrun:
+            p = qrun
+        tests += 1
+        if _right(x, y, hul, p, ix, iy):
+            found = p
+            break
+        prev = p
+        if p == qrun:
+            break
+        t *= 2
+    if found < 0:
+        # no probe saw i on its right; neither does any segment of the run
+        # when i lies strictly outside its chord (Lemma 1, second part)
+        a = hul[qrun]
+        b = hul[base]
+        tests += 1
+        if orient_xy(x[a], y[a], x[b], y[b], ix, iy) >= 0:
+            return base, tests
+        q = qrun
+    else:
+        lo = prev
+        hi = found
+        while hi - lo > 1:
+            mid = (lo + hi) >> 1
+            tests += 1
+            if _right(x, y, hul, mid, ix, iy):
+                hi = mid
+            else:
+                lo = mid
+        q = lo
+    # case B: no concave entry in base + 1 .. q
+    if nb[q] != nb[base]:
+        lo = base
+        hi = q
+        while hi - lo > 1:
+            mid = (lo + hi) >> 1
+            if nb[mid] == nb[base]:
+                lo = mid
+            else:
+                hi = mid
+        q = lo
+    if q == base:
+        return base, tests
+    # case C: every vertex hul[base..q] strictly on the side of hul[base]
+    h = i - 1
+    s = orient_xy(x[h], y[h], ix, iy, x[hul[base]], y[hul[base]])
+    tests += 1
+    if s == 0:
+        return base, tests
+    tests += 4
+    if _one_side(x, y, hul, base, q, h, i, s):
+        return q, tests
+    lo = base
+    hi = q
+    while hi - lo > 1:
+        mid = (lo + hi) >> 1
+        tests += 4
+        if _one_side(x, y, hul, base, mid, h, i, s):
+            lo = mid
+        else:
+            hi = mid
+    return lo, tests
+
+
+@jit
+def _grow(hul, ang, conv, nb):
+    cap = 2 * hul.shape[0]
+    h2 = np.empty(cap, np.int64)
+    a2 = np.zeros(cap, np.int64)
+    c2 = np.zeros(cap, np.int64)
+    b2 = np.zeros(cap, np.int64)
+    m = hul.shape[0]
+    h2[:m] = hul
+    a2[:m] = ang
+    c2[:m] = conv
+    b2[:m] = nb
+    return h2, a2, c2, b2
+
+
+@jit(nogil=True)
+def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
+    """The CCW rope pass with logarithmic pops and re-pushes (module docstring).
+
+    Same parameters and returns as :func:`convexrope.core.rope_pass.rope_pass`,
+    and the same values; only the counters added to ``stats`` differ.
+
+    Per stack position ``p`` it keeps, besides the vertex ``hul[p]`` and the
+    winding ``ang[p]`` of the path segment ending there, ``conv[p]`` (start
+    of the convex run ending at ``p``) and ``nb[p]`` (how many entries in
+    ``2 .. p`` are concave in the sense of Fig. 9 case B: continuing along
+    the boundary edge after them winds more than the boundary does).
+    """
+    n = x.shape[0] - 1
+    source = np.full(n + 1, -1, np.int64)
+    head = np.full(n + 1, -1, np.int64)  # mostcw(j): head node of j's list
+    vtx = np.empty(n + 2, np.int64)  # list node -> vertex
+    nxt = np.empty(n + 2, np.int64)  # list node -> next node (next most-CW)
+    cum = np.zeros(n + 1, np.int64)  # winding of cumangl(i), edge (i-1, i)
+    for i in range(2, n + 1):
+        cum[i] = _add_turn(cum[i - 1], x, y, i - 2, i - 1, i)
+    cap = n + 4
+    hul = np.empty(cap, np.int64)
+    ang = np.zeros(cap, np.int64)
+    conv = np.zeros(cap, np.int64)  # 0: not computed yet
+    nb = np.zeros(cap, np.int64)
+    turns = n - 1
+    tests = 0
+    pushes = 2
+    patches = 0
+
+    # Sec. V step 2: initialize.
+    hul[0] = -1
+    hul[1] = 0
+    hul[2] = 1
+    conv[1] = 1
+    conv[2] = 1
+    sp = 2
+    source[1] = 0
+    vtx[0] = 1
+    nxt[0] = -1
+    head[0] = 0
+    nodes = 1
+    # The ghost: positions gb+1 .. gt hold the most-CW chain from hul[gb]
+    # with its path windings, run starts and case-B counts; the entry of
+    # position gb+1 may be overwritten, it is then kept in lv, la, lc, ln.
+    gon = False
+    gb = 0
+    gt = 0
+    lost = False
+    lv = 0
+    la = 0
+    lc = 0
+    ln = 0
+
+    for i in range(2, n + 1):
+        if sp + 3 >= cap:
+            hul, ang, conv, nb = _grow(hul, ang, conv, nb)
+            cap = hul.shape[0]
+        ix = x[i]
+        iy = y[i]
+        s_old = sp
+        # Test for disagreement (Bykat detection).  The top is i - 1, so this
+        # is also Fig. 9 case B's test on the top entry: it completes nb[sp].
+        turns += 1
+        dis = _add_turn(ang[sp], x, y, hul[sp - 1], hul[sp], i) > cum[i]
+        nb[sp] = nb[sp - 1] + (1 if dis else 0)
+        if dis:
+            sp -= 1
+        # Test for right turn; reject stack_sp (a binary search inside a run).
+        npop = 0
+        while sp > 1:
+            k = hul[sp - 1]
+            j = hul[sp]
+            turns += 1
+            if _turn(x[k], y[k], x[j], y[j], ix, iy) >= 0:
+                break
+            npop += 1
+            lo = sp
+            if npop > jump_min:
+                lo = _conv_at(x, y, hul, conv, sp) + 1
+                if lo < 2:
+                    lo = 2
+            if sp - lo >= 2:
+                tests += 1
+                if _right(x, y, hul, lo, ix, iy):
+                    sp = lo - 1
+                else:
+                    hi = sp
+                    while hi - lo > 1:
+                        mid = (lo + hi) >> 1
+                        tests += 1
+                        if _right(x, y, hul, mid, ix, iy):
+                            hi = mid
+                        else:
+                            lo = mid
+                    sp = hi - 1
+            else:
+                sp -= 1
+        if sp < s_old and not (gon and sp >= gb):
+            gon = True
+            gb = sp
+            gt = s_old
+            lost = False
+        # Patch up the convex path (Fig. 9), then push i.
+        tried = -1
+        while True:
+            j = hul[sp]
+            m = head[j]
+            u = i
+            final = True
+            if m >= 0:
+                v = vtx[m]
+                if gon and sp == gb and gb >= tried and gt - gb >= jump_min:
+                    if v == (lv if lost else hul[gb + 1]):
+                        if lost:
+                            hul[gb + 1] = lv
+                            ang[gb + 1] = la
+                            conv[gb + 1] = lc
+                            nb[gb + 1] = ln
+                            lost = False
+                        q, tq = _gallop(x, y, hul, conv, nb, gb, gt, i)
+                        tests += tq
+                        # a failed search is retried only after as many
+                        # single steps as it cost, so it never costs more
+                        # than twice the walk it tried to skip
+                        tried = q + 1 if q > gb else gb + tq
+                        if q > gb:
+                            if q > 2 * n + 9:
+                                raise ValueError(
+                                    "convex path overflow: the polygon is not simple")
+                            sp = q
+                            gb = q
+                            if gb >= gt:
+                                gon = False
+                            pushes += 1
+                            patches += 1
+                            continue
+                patches += 1
+                turns += 1
+                jx = x[j]
+                jy = y[j]
+                vx = x[v]
+                vy = y[v]
+                tv = _turn(jx, jy, vx, vy, ix, iy)
+                if tv >= 0:
+                    if tv > 0:
+                        tests += 1
+                        xs = _xs(vx, vy, jx, jy, x[i - 1], y[i - 1], ix, iy)
+                        rm = False
+                        if not xs:
+                            wv = _add_turn(ang[sp], x, y, hul[sp - 1], j, v)
+                            wv1 = _add_turn(wv, x, y, j, v, v + 1)
+                            turns += 2
+                            rm = wv1 > cum[v + 1]
+                        if xs or rm:
+                            head[j] = nxt[m]
+                            kill = i - 1
+                            while kill >= v:
+                                dead = source[kill]
+                                source[kill] = -2 - v
+                                if dead < -1:
+                                    kill = -dead - 2
+                                kill -= 1
+                            continue
+                    u = v  # case A: extend the path through v
+                    final = False
+            if final:
+                source[i] = j
+                vtx[nodes] = i
+                nxt[nodes] = head[j]
+                head[j] = nodes
+                nodes += 1
+            else:
+                if sp > 2 * n + 8:
+                    raise ValueError("convex path overflow: the polygon is not simple")
+                if sp + 3 >= cap:
+                    hul, ang, conv, nb = _grow(hul, ang, conv, nb)
+                    cap = hul.shape[0]
+            # Push u at p = sp + 1 (the ghost bookkeeping first).
+            p = sp + 1
+            if gon:
+                if p == gb + 1:
+                    if u == (lv if lost else hul[p]):  # never for u = i
+                        gb = p
+                        lost = False
+                        if gb >= gt:
+                            gon = False
+                    elif not lost:
+                        lost = True
+                        lv = hul[p]
+                        la = ang[p]
+                        lc = conv[p]
+                        ln = nb[p]
+                else:
+                    gon = False
+            k = hul[sp - 1]
+            turns += 1
+            w = _add_turn(ang[sp], x, y, k, j, u)
+            hul[p] = u
+            ang[p] = w
+            conv[p] = 0  # computed on first use
+            if not final:
+                bad = 0
+                if u < n and _add_turn(w, x, y, j, u, u + 1) > cum[u + 1]:
+                    bad = 1
+                nb[p] = nb[p - 1] + bad
+            sp = p
+            pushes += 1
+            if final:
+                break
+
+    source[0] = source[n]
+    for k in range(n + 1):
+        if source[k] < 0:
+            source[k] = -1
+    stats[STAT_TURNS] += turns
+    stats[STAT_TESTS] += tests
+    stats[STAT_PUSHES] += pushes
+    stats[STAT_PATCHES] += patches
+    return source, hul[1:sp].copy()
