@@ -7,6 +7,12 @@ directions, axis-aligned combs, spirals).  The fast engine scans short pocket
 chains as the paper engine does and searches long ones on its box tree; the
 second half of each test sets the threshold to -1, so that every shadow is
 found by the box tree (:mod:`convexrope.core.raycast`).
+
+The fast engine's rope pass (:mod:`convexrope.core.rope_fast`) is also
+compared with the paper's kernel directly, in both senses, with its jump
+threshold at 2 and 3 (every search path runs even on small polygons) and at
+its default; on Fig. 10 combs and coastline-like polygons of several sizes
+it must also really jump (far fewer pushes than the paper's pass).
 """
 
 from __future__ import annotations
@@ -16,9 +22,14 @@ import random
 import numpy as np
 import polygons as G
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 import convexrope
 from convexrope.core import raycast
+from convexrope.core.rope_fast import JUMP_MIN, rope_pass_fast
+from convexrope.core.rope_pass import N_STATS, STAT_PUSHES, rope_pass
+from convexrope.core.validate import prepare
 from convexrope.testing import check_ropes
 
 _FIELDS = ("hull", "hull_boundary", "visible", "ccw_source", "cw_source",
@@ -125,3 +136,125 @@ def test_full_certificate_catches_a_source_behind_an_edge():
 def test_unknown_engine_is_refused():
     with pytest.raises(ValueError, match="engine must be one of"):
         convexrope.ropes([(0, 0), (1, 0), (0, 1)], engine="nope")
+
+
+# --------------------------------------------------------------------------
+# the rope pass alone: rope_fast against the paper's kernel
+# --------------------------------------------------------------------------
+
+
+def pass_differences(pts, jump_mins=(2, 3, JUMP_MIN)) -> list[str]:
+    """Where the fast rope pass differs from the paper's (sources with the
+    killed records, hull stack) in either sense, for each jump threshold."""
+    prep = prepare(pts, validate=False)
+    out = []
+    for sense, x, y in (("ccw", prep.x, prep.y), ("cw", prep.xq, prep.yq)):
+        src, hull = rope_pass(x, y, np.zeros(N_STATS, np.int64))
+        for jm in jump_mins:
+            src2, hull2 = rope_pass_fast(x, y, np.zeros(N_STATS, np.int64), jm)
+            if not np.array_equal(src, src2):
+                out.append(f"{sense} source, jump_min={jm}")
+            if not np.array_equal(hull, hull2):
+                out.append(f"{sense} hull, jump_min={jm}")
+    return out
+
+
+def pushes(pts, kernel):
+    prep = prepare(pts, validate=False)
+    st_ = np.zeros(N_STATS, np.int64)
+    kernel(prep.x, prep.y, st_)
+    return int(st_[STAT_PUSHES])
+
+
+@pytest.mark.parametrize("gen", sorted(GENERATORS))
+def test_fast_pass_on_random_generators(gen):
+    bad = []
+    for k in range(300):
+        R = random.Random(f"rope-fast-{gen}-{k}")
+        d = pass_differences(G.reorient(R, GENERATORS[gen](R)))
+        if d:
+            bad.append((k, d))
+    assert bad == []
+
+
+@pytest.mark.parametrize("name", sorted(FIXED))
+def test_fast_pass_on_fixed_polygons(name):
+    rng = random.Random(name)
+    pts = FIXED[name]
+    for _ in range(4):
+        assert pass_differences(pts) == []
+        pts = G.reorient(rng, pts)
+
+
+FAMILIES = {
+    "fig10_comb": lambda n, R: G.c_comb(n // 4, n // 2),
+    "fig10_comb_overhang": lambda n, R: G.c_comb(n // 4, n // 2, overhang=True),
+    "arc_comb": lambda n, R: G.comb(n // 6, n // 2),
+    "rect_comb": lambda n, R: G.rect_comb(n // 4),
+    "coastline": lambda n, R: G.radial_coastline(R, n),
+    "coastline_densified": lambda n, R: G.radial_coastline(R, n // 8, densify=3),
+    "displaced_coastline": lambda n, R: [tuple(p) for p in G.displaced_coastline(
+        n, np.random.default_rng(R.randrange(2**32))).tolist()],
+}
+
+
+@pytest.mark.parametrize("n", [100, 1000, 10_000])
+@pytest.mark.parametrize("family", sorted(FAMILIES))
+def test_fast_pass_on_combs_and_coastlines(family, n):
+    R = random.Random(f"{family}-{n}")
+    pts = FAMILIES[family](n, R)
+    assert pass_differences(pts) == []
+    assert pass_differences(G.reorient(R, pts), jump_mins=(2, JUMP_MIN)) == []
+
+
+@pytest.mark.parametrize("family", ["fig10_comb", "fig10_comb_overhang", "arc_comb"])
+def test_fast_pass_jumps_on_combs(family):
+    """The paper's pass pushes O(n) entries per tooth on these; the fast pass
+    about one per vertex."""
+    pts = FAMILIES[family](3000, random.Random(0))
+    fast = pushes(pts, rope_pass_fast)
+    assert fast < 2 * len(pts)
+    assert pushes(pts, rope_pass) > 5 * fast
+
+
+@pytest.mark.parametrize("family", sorted(FAMILIES))
+def test_engines_agree_on_combs_and_coastlines(family):
+    """Everything ``ropes`` returns, both engines, at a size where the
+    paper engine's quadratic shadow scans stay short."""
+    R = random.Random(family)
+    pts = FAMILIES[family](2000, R)
+    assert differences(pts) == []
+    assert differences(G.reorient(R, pts)) == []
+
+
+@st.composite
+def rope_polygons(draw):
+    """Random simple polygons: a test generator with a drawn seed, or a comb
+    or coastline-like polygon with drawn parameters; any start, either
+    orientation."""
+    kind = draw(st.sampled_from(sorted(GENERATORS) + ["c_comb", "arc_comb", "coastline"]))
+    R = random.Random(draw(st.integers(0, 2**32 - 1)))
+    if kind == "c_comb":
+        pts = G.c_comb(draw(st.integers(1, 40)), draw(st.integers(2, 120)),
+                       overhang=draw(st.booleans()),
+                       gap=draw(st.sampled_from([0.01, 0.05, 0.3])))
+    elif kind == "arc_comb":
+        pts = G.comb(draw(st.integers(1, 30)), draw(st.integers(2, 120)))
+    elif kind == "coastline":
+        pts = G.radial_coastline(R, draw(st.integers(4, 400)), draw(st.integers(0, 2)),
+                                 rough=draw(st.sampled_from([0.2, 0.35, 0.6])))
+    else:
+        pts = GENERATORS[kind](R)
+    return G.reorient(R, pts)
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(rope_polygons())
+def test_hypothesis_fast_pass(pts):
+    assert pass_differences(pts) == []
+
+
+@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(rope_polygons())
+def test_hypothesis_engines(pts):
+    assert differences(pts) == []

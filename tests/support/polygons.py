@@ -16,6 +16,8 @@ degenerate(rng, n, size=6)                                           -> either
 near_degenerate(rng, n, size=6)                                      -> either
 paper_random(rng)                                                    -> either
 comb(teeth, facets)                                                  -> CCW
+c_comb(teeth, facets, overhang=False, gap=0.05)                      -> CCW
+radial_coastline(rng, base, densify=0, rough=0.35)                   -> CCW
 reorient(rng, pts)   random start vertex, random orientation
 
 ``FIXTURES``: name -> list of points (hand-made cases, see bottom of file).
@@ -35,7 +37,8 @@ is_simple = _naive.is_simple
 
 __all__ = [
     "random_star", "two_opt", "space_partition", "grid_walk", "degenerate",
-    "near_degenerate", "paper_random", "comb", "reorient", "FIXTURES",
+    "near_degenerate", "paper_random", "comb", "c_comb", "radial_coastline", "reorient",
+    "FIXTURES",
 ]
 
 
@@ -596,3 +599,60 @@ def displaced_coastline(n, rng):
         except convexrope.InvalidPolygonError:
             continue
         return P
+
+
+def c_comb(teeth, facets, overhang=False, gap=0.05):
+    """The C-shaped part of Fig. 10 (float coordinates, CCW, n = facets + 2
+    teeth + 5): a lower arm whose upper side is a faceted sine arch, an upper
+    arm whose underside carries ``teeth`` triangular teeth pointing at it,
+    the mouth open to the right.  ``overhang=False``: the tips on one line
+    above the arch; ``overhang=True``: each tip ``gap`` above the arch, so
+    its rope wraps the arch almost down to the tip.  The CCW pass walks the
+    arch (right to left), then the teeth (left to right): every tip's rope
+    winds onto the arch and the next root's unwinds it."""
+    W, H, b, c, a, h = 10.0, 10.0, 1.0, 1.0, 1.0, 5.0
+    pts = [(0.0, 0.0), (W, 0.0)]
+    for k in range(facets + 1):
+        xk = W + (c - W) * k / facets
+        pts.append((xk, b + h * math.sin(math.pi * (W - xk) / (W - c))))
+    top = H - a
+    pts.append((c, top))
+    for k in range(teeth):
+        x0 = c + (W - c) * k / teeth
+        x1 = c + (W - c) * (k + 1) / teeth
+        xt = 0.5 * (x0 + x1)
+        if overhang:
+            yt = b + h * math.sin(math.pi * (W - xt) / (W - c)) + gap
+        else:
+            yt = b + h + 0.5 * (top - b - h)
+        pts.append((xt, yt))
+        if k < teeth - 1:
+            pts.append((x1, top))
+    return pts + [(W, top), (W, H), (0.0, H)]
+
+
+def radial_coastline(rng, base, densify=0, rough=0.35):
+    """A fractal coastline-like polygon: ``base`` radii (rounded up to a
+    power of two) by random midpoint displacement over the angle, star-shaped
+    about the origin (so simple), then every edge split at its midpoint
+    ``densify`` times (collinear runs).  CCW."""
+    R = _rng(rng)
+    r = [1.0 + 0.3 * R.uniform(-1.0, 1.0) for _ in range(4)]
+    amp = 0.3
+    while len(r) < base:
+        out = []
+        for k, rk in enumerate(r):
+            mid = 0.5 * (rk + r[(k + 1) % len(r)]) + amp * R.uniform(-1.0, 1.0)
+            out += [rk, max(mid, 0.05)]
+        r = out
+        amp *= rough * 2**0.5
+    m = len(r)
+    pts = [(rk * math.cos(2 * math.pi * k / m), rk * math.sin(2 * math.pi * k / m))
+           for k, rk in enumerate(r)]
+    for _ in range(densify):
+        q = []
+        for k, p in enumerate(pts):
+            o = pts[(k + 1) % len(pts)]
+            q += [p, (0.5 * (p[0] + o[0]), 0.5 * (p[1] + o[1]))]
+        pts = q
+    return pts

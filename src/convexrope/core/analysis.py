@@ -18,6 +18,7 @@ from . import raycast
 from .consistency import ring_fault
 from .raycast import shoot_all_fast
 from .result import STAT_NAMES, Ropes, _ro
+from .rope_fast import rope_pass_fast
 from .rope_pass import N_STATS, rope_pass
 from .shooting import shoot_all
 from .validate import Prepared, _intersection_message, prepare, simplicity_fault
@@ -59,7 +60,8 @@ def ropes(vertices, *, validate: bool = True, engine: str = "fast") -> Ropes:
         work counters in ``stats`` count its predicate calls) with shadows by
         the pocket chain scan; ``"fast"`` finds the same shadows by exact
         ray shooting over a box tree of the edges
-        (:mod:`convexrope.core.raycast`).  Both give identical results
+        (:mod:`convexrope.core.raycast`) after the same rope pass with
+        logarithmic jumps (:mod:`convexrope.core.rope_fast`).  Both give identical results
         (``docs/algorithm.md``).
 
     Returns
@@ -175,7 +177,8 @@ def _analyse(prep: Prepared, threads: bool | None = None, certify: bool = False,
     # Sec. VI / heart.c: the CCW pass, and the CW pass as the CCW pass on the
     # mirrored (y -> -y), reversed polygon.
     (src_p, hull_p), (src_q, _) = _pair(
-        rope_pass, (prep.x, prep.y, st_ccw), (prep.xq, prep.yq, st_cw), threads
+        rope_pass if engine == "paper" else rope_pass_fast, (prep.x, prep.y, st_ccw),
+        (prep.xq, prep.yq, st_cw), threads
     )
     corner = A.hull_corners(prep.x, prep.y, hull_p)
     if certify:

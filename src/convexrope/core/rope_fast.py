@@ -313,9 +313,7 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
             npop += 1
             lo = sp
             if npop > jump_min:
-                lo = _conv_at(x, y, hul, conv, sp) + 1
-                if lo < 2:
-                    lo = 2
+                lo = _conv_at(x, y, hul, conv, sp) + 1  # >= 2: conv >= 1
             if sp - lo >= 2:
                 tests += 1
                 if _right(x, y, hul, lo, ix, iy):
