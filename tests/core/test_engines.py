@@ -22,7 +22,7 @@ import random
 import numpy as np
 import polygons as G
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 import convexrope
@@ -189,6 +189,8 @@ def test_fast_pass_on_fixed_polygons(name):
 FAMILIES = {
     "fig10_comb": lambda n, R: G.c_comb(n // 4, n // 2),
     "fig10_comb_overhang": lambda n, R: G.c_comb(n // 4, n // 2, overhang=True),
+    "fig10_comb_blunt": lambda n, R: G.c_comb(n // 8, n // 2, tips=3),
+    "fig10_comb_blunt_overhang": lambda n, R: G.c_comb(n // 12, n // 2, overhang=True, tips=5),
     "arc_comb": lambda n, R: G.comb(n // 6, n // 2),
     "rect_comb": lambda n, R: G.rect_comb(n // 4),
     "coastline": lambda n, R: G.radial_coastline(R, n),
@@ -207,7 +209,8 @@ def test_fast_pass_on_combs_and_coastlines(family, n):
     assert pass_differences(G.reorient(R, pts), jump_mins=(2, JUMP_MIN)) == []
 
 
-@pytest.mark.parametrize("family", ["fig10_comb", "fig10_comb_overhang", "arc_comb"])
+@pytest.mark.parametrize("family", ["fig10_comb", "fig10_comb_overhang", "fig10_comb_blunt",
+                                    "fig10_comb_blunt_overhang", "arc_comb"])
 def test_fast_pass_jumps_on_combs(family):
     """The paper's pass pushes O(n) entries per tooth on these; the fast pass
     about one per vertex."""
@@ -237,7 +240,8 @@ def rope_polygons(draw):
     if kind == "c_comb":
         pts = G.c_comb(draw(st.integers(1, 40)), draw(st.integers(2, 120)),
                        overhang=draw(st.booleans()),
-                       gap=draw(st.sampled_from([0.01, 0.05, 0.3])))
+                       gap=draw(st.sampled_from([0.01, 0.05, 0.3])), tips=draw(st.integers(1, 6)))
+        assume(G.is_simple(pts))
     elif kind == "arc_comb":
         pts = G.comb(draw(st.integers(1, 30)), draw(st.integers(2, 120)))
     elif kind == "coastline":

@@ -16,7 +16,7 @@ degenerate(rng, n, size=6)                                           -> either
 near_degenerate(rng, n, size=6)                                      -> either
 paper_random(rng)                                                    -> either
 comb(teeth, facets)                                                  -> CCW
-c_comb(teeth, facets, overhang=False, gap=0.05)                      -> CCW
+c_comb(teeth, facets, overhang=False, gap=0.05, tips=1)              -> CCW
 radial_coastline(rng, base, densify=0, rough=0.35)                   -> CCW
 reorient(rng, pts)   random start vertex, random orientation
 
@@ -601,31 +601,40 @@ def displaced_coastline(n, rng):
         return P
 
 
-def c_comb(teeth, facets, overhang=False, gap=0.05):
-    """The C-shaped part of Fig. 10 (float coordinates, CCW, n = facets + 2
-    teeth + 5): a lower arm whose upper side is a faceted sine arch, an upper
-    arm whose underside carries ``teeth`` triangular teeth pointing at it,
-    the mouth open to the right.  ``overhang=False``: the tips on one line
-    above the arch; ``overhang=True``: each tip ``gap`` above the arch, so
-    its rope wraps the arch almost down to the tip.  The CCW pass walks the
-    arch (right to left), then the teeth (left to right): every tip's rope
-    winds onto the arch and the next root's unwinds it."""
+def c_comb(teeth, facets, overhang=False, gap=0.05, tips=1):
+    """The C-shaped part of Fig. 10 (float coordinates, CCW, n = facets +
+    (tips + 1) teeth + 4): a lower arm whose upper side is a faceted sine
+    arch, an upper arm whose underside carries ``teeth`` teeth pointing at
+    it, the mouth open to the right.  ``overhang=False``: the tips near one
+    line above the arch; ``overhang=True``: every tip vertex ``gap`` above
+    the arch, so its rope wraps the arch almost down to it.  ``tips``
+    vertices per tooth tip (a blunt tip bulging downwards; with ``overhang``
+    a wide blunt tip can cut the arch: check ``is_simple``).  The CCW pass
+    walks the arch (right to left), then the teeth (left to right): every
+    tip's rope winds onto the arch and the next root's unwinds it."""
     W, H, b, c, a, h = 10.0, 10.0, 1.0, 1.0, 1.0, 5.0
+
+    def arch(x):
+        return b + h * math.sin(math.pi * (W - x) / (W - c))
+
     pts = [(0.0, 0.0), (W, 0.0)]
     for k in range(facets + 1):
-        xk = W + (c - W) * k / facets
-        pts.append((xk, b + h * math.sin(math.pi * (W - xk) / (W - c))))
+        pts.append((W + (c - W) * k / facets, arch(W + (c - W) * k / facets)))
     top = H - a
     pts.append((c, top))
     for k in range(teeth):
         x0 = c + (W - c) * k / teeth
         x1 = c + (W - c) * (k + 1) / teeth
-        xt = 0.5 * (x0 + x1)
-        if overhang:
-            yt = b + h * math.sin(math.pi * (W - xt) / (W - c)) + gap
-        else:
-            yt = b + h + 0.5 * (top - b - h)
-        pts.append((xt, yt))
+        for m in range(tips):
+            f = 0.5 if tips == 1 else 0.3 + 0.4 * m / (tips - 1)
+            xt = x0 + (x1 - x0) * f
+            if overhang:
+                yt = arch(xt) + gap
+            else:
+                yt = b + h + 0.5 * (top - b - h)
+                if tips > 1:
+                    yt -= 0.1 * math.sin(math.pi * m / (tips - 1))
+            pts.append((xt, yt))
         if k < teeth - 1:
             pts.append((x1, top))
     return pts + [(W, top), (W, H), (0.0, H)]

@@ -287,6 +287,18 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
     la = 0
     lc = 0
     ln = 0
+    # A pending ghost: the ghost replaced when the top last fell below its
+    # base (pb, pt, its kept entry in pl*).  Fig. 9 re-walks it once the top
+    # is back at pb and the entries linked to hul[pb] since are unlinked.
+    pon = False
+    pb = 0
+    pt = 0
+    plost = False
+    plv = 0
+    pla = 0
+    plc = 0
+    pln = 0
+    pdirty = -1  # a position of it overwritten, but kept by the ghost's l*
 
     for i in range(2, n + 1):
         if sp + 3 >= cap:
@@ -331,6 +343,18 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
             else:
                 sp -= 1
         if sp < s_old and not (gon and sp >= gb):
+            if gon and gt - gb >= jump_min:
+                pon = True
+                pdirty = -1
+                pb = gb
+                pt = gt
+                plost = lost
+                plv = lv
+                pla = la
+                plc = lc
+                pln = ln
+            elif pdirty >= 0:
+                pon = False
             gon = True
             gb = sp
             gt = s_old
@@ -344,9 +368,31 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
             final = True
             if m >= 0:
                 v = vtx[m]
+                if pon and pdirty < 0 and sp == pb and v == (plv if plost else hul[pb + 1]):
+                    gon = True  # back to the pending ghost
+                    gb = pb
+                    gt = pt
+                    lost = plost
+                    lv = plv
+                    la = pla
+                    lc = plc
+                    ln = pln
+                    pon = False
                 if gon and sp == gb and gb >= tried and gt - gb >= jump_min:
                     if v == (lv if lost else hul[gb + 1]):
                         if lost:
+                            if pon:
+                                if gb + 1 == pdirty:
+                                    pdirty = -1  # restored
+                                elif gb + 1 == pb + 1:
+                                    if not plost:
+                                        plost = True
+                                        plv = hul[gb + 1]
+                                        pla = ang[gb + 1]
+                                        plc = conv[gb + 1]
+                                        pln = nb[gb + 1]
+                                elif gb + 1 <= pt and lv != hul[gb + 1]:
+                                    pon = False
                             hul[gb + 1] = lv
                             ang[gb + 1] = la
                             conv[gb + 1] = lc
@@ -387,6 +433,9 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
                             turns += 2
                             rm = wv1 > cum[v + 1]
                         if xs or rm:
+                            if pon and pb <= sp < pt and v == (
+                                    plv if (sp == pb and plost) else hul[sp + 1]):
+                                pon = False  # the pending ghost's chain is cut
                             head[j] = nxt[m]
                             kill = i - 1
                             while kill >= v:
@@ -412,6 +461,22 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
                     cap = hul.shape[0]
             # Push u at p = sp + 1 (the ghost bookkeeping first).
             p = sp + 1
+            if pon:
+                if p == pdirty:
+                    if gon and lost and p == gb + 1 and u == lv:
+                        pdirty = -1  # the ghost's kept entry is back
+                elif p == pb + 1:
+                    if not plost:
+                        plost = True
+                        plv = hul[p]
+                        pla = ang[p]
+                        plc = conv[p]
+                        pln = nb[p]
+                elif p <= pt and u != hul[p]:
+                    if gon and not lost and p == gb + 1 and pdirty < 0:
+                        pdirty = p  # kept in l* just below
+                    else:
+                        pon = False
             if gon:
                 if p == gb + 1:
                     if u == (lv if lost else hul[p]):  # never for u = i
@@ -427,6 +492,8 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
                         ln = nb[p]
                 else:
                     gon = False
+                    if pdirty >= 0:
+                        pon = False
             k = hul[sp - 1]
             turns += 1
             w = _add_turn(ang[sp], x, y, k, j, u)
