@@ -191,6 +191,7 @@ FAMILIES = {
     "fig10_comb_overhang": lambda n, R: G.c_comb(n // 4, n // 2, overhang=True),
     "fig10_comb_blunt": lambda n, R: G.c_comb(n // 8, n // 2, tips=3),
     "fig10_comb_blunt_overhang": lambda n, R: G.c_comb(n // 12, n // 2, overhang=True, tips=5),
+    "fig10_comb_blunter": lambda n, R: G.c_comb(n // 20, n // 2, tips=9),
     "arc_comb": lambda n, R: G.comb(n // 6, n // 2),
     "rect_comb": lambda n, R: G.rect_comb(n // 4),
     "coastline": lambda n, R: G.radial_coastline(R, n),
@@ -210,11 +211,12 @@ def test_fast_pass_on_combs_and_coastlines(family, n):
 
 
 @pytest.mark.parametrize("family", ["fig10_comb", "fig10_comb_overhang", "fig10_comb_blunt",
-                                    "fig10_comb_blunt_overhang", "arc_comb"])
+                                    "fig10_comb_blunt_overhang", "fig10_comb_blunter",
+                                    "arc_comb"])
 def test_fast_pass_jumps_on_combs(family):
     """The paper's pass pushes O(n) entries per tooth on these; the fast pass
     about one per vertex."""
-    pts = FAMILIES[family](3000, random.Random(0))
+    pts = FAMILIES[family](10_000, random.Random(0))
     fast = pushes(pts, rope_pass_fast)
     assert fast < 2 * len(pts)
     assert pushes(pts, rope_pass) > 5 * fast
@@ -240,7 +242,7 @@ def rope_polygons(draw):
     if kind == "c_comb":
         pts = G.c_comb(draw(st.integers(1, 40)), draw(st.integers(2, 120)),
                        overhang=draw(st.booleans()),
-                       gap=draw(st.sampled_from([0.01, 0.05, 0.3])), tips=draw(st.integers(1, 6)))
+                       gap=draw(st.sampled_from([0.01, 0.05, 0.3])), tips=draw(st.integers(1, 12)))
         assume(G.is_simple(pts))
     elif kind == "arc_comb":
         pts = G.comb(draw(st.integers(1, 30)), draw(st.integers(2, 120)))

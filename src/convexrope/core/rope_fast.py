@@ -218,6 +218,70 @@ def _gallop(x, y, hul, conv, nb, base, top, i):
     return lo, tests
 
 
+#: how many replaced ghosts are kept for a later re-walk
+PENDING = 16
+# columns of the pending-ghost records
+_OK, _PB, _PT, _PLOST, _PLV, _PLA, _PLC, _PLN, _PDN = range(9)
+#: overwritten positions a pending ghost may wait for (position, vertex pairs
+#: from column _PDN + 1 on)
+DIRTY = 8
+_COLS = _PDN + 1 + 2 * DIRTY
+
+
+@jit
+def _pending_write(pg, npd, p, u, hul, ang, conv, nb):
+    """Vertex ``u`` is about to be written at stack position ``p``: keep
+    every pending ghost's record true (module docstring of ``rope_fast``).
+
+    A pending ghost stays usable while the positions below its base keep
+    their entries, its own entries above ``pb + 1`` stay untouched and the
+    entry at ``pb + 1`` is kept in its record.  An overwritten position
+    only makes it *dirty* (unusable) until its vertex is written back there
+    (the entry is then the same: it depends on the entries below only);
+    newer ghosts' first positions are overwritten so, and written back when
+    they are re-walked.  More than ``DIRTY`` such positions drop it."""
+    for d in range(npd):
+        if pg[d, _OK] == 0:
+            continue
+        k = 0
+        dn = pg[d, _PDN]
+        while k < dn and pg[d, _PDN + 1 + 2 * k] != p:
+            k += 1
+        if k < dn:
+            if u == pg[d, _PDN + 2 + 2 * k]:  # written back: drop the mark
+                last = _PDN + 1 + 2 * (dn - 1)
+                pg[d, _PDN + 1 + 2 * k] = pg[d, last]
+                pg[d, _PDN + 2 + 2 * k] = pg[d, last + 1]
+                pg[d, _PDN] = dn - 1
+        elif p == pg[d, _PB] + 1:
+            if pg[d, _PLOST] == 0:
+                pg[d, _PLOST] = 1
+                pg[d, _PLV] = hul[p]
+                pg[d, _PLA] = ang[p]
+                pg[d, _PLC] = conv[p]
+                pg[d, _PLN] = nb[p]
+        elif p <= pg[d, _PT] and u != hul[p]:
+            if dn < DIRTY:
+                pg[d, _PDN + 1 + 2 * dn] = p
+                pg[d, _PDN + 2 + 2 * dn] = hul[p]
+                pg[d, _PDN] = dn + 1
+            else:
+                pg[d, _OK] = 0
+
+
+@jit
+def _pending_unlink(pg, npd, sp, v, hul):
+    """``v`` is unlinked from the list of the top ``hul[sp]``."""
+    for d in range(npd):
+        if pg[d, _OK] != 0 and pg[d, _PB] <= sp < pg[d, _PT]:
+            if sp == pg[d, _PB] and pg[d, _PLOST] != 0:
+                nxt = pg[d, _PLV]
+            else:
+                nxt = hul[sp + 1]
+            if v == nxt:
+                pg[d, _OK] = 0
+
+
 @jit
 def _grow(hul, ang, conv, nb):
     cap = 2 * hul.shape[0]
@@ -287,18 +351,11 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
     la = 0
     lc = 0
     ln = 0
-    # A pending ghost: the ghost replaced when the top last fell below its
-    # base (pb, pt, its kept entry in pl*).  Fig. 9 re-walks it once the top
-    # is back at pb and the entries linked to hul[pb] since are unlinked.
-    pon = False
-    pb = 0
-    pt = 0
-    plost = False
-    plv = 0
-    pla = 0
-    plc = 0
-    pln = 0
-    pdirty = -1  # a position of it overwritten, but kept by the ghost's l*
+    # Pending ghosts: ghosts replaced when the top fell below their base,
+    # newest (lowest base) last.  Fig. 9 re-walks one once the top is back at
+    # its base and the entries linked to that vertex since are unlinked.
+    pg = np.zeros((PENDING, _COLS), np.int64)
+    npd = 0
 
     for i in range(2, n + 1):
         if sp + 3 >= cap:
@@ -343,18 +400,22 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
             else:
                 sp -= 1
         if sp < s_old and not (gon and sp >= gb):
+            while npd > 0 and pg[npd - 1, _OK] == 0:
+                npd -= 1
             if gon and gt - gb >= jump_min:
-                pon = True
-                pdirty = -1
-                pb = gb
-                pt = gt
-                plost = lost
-                plv = lv
-                pla = la
-                plc = lc
-                pln = ln
-            elif pdirty >= 0:
-                pon = False
+                if npd == PENDING:
+                    pg[:-1] = pg[1:].copy()
+                    npd -= 1
+                pg[npd, _OK] = 1
+                pg[npd, _PB] = gb
+                pg[npd, _PT] = gt
+                pg[npd, _PLOST] = 1 if lost else 0
+                pg[npd, _PLV] = lv
+                pg[npd, _PLA] = la
+                pg[npd, _PLC] = lc
+                pg[npd, _PLN] = ln
+                pg[npd, _PDN] = 0
+                npd += 1
             gon = True
             gb = sp
             gt = s_old
@@ -368,31 +429,30 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
             final = True
             if m >= 0:
                 v = vtx[m]
-                if pon and pdirty < 0 and sp == pb and v == (plv if plost else hul[pb + 1]):
-                    gon = True  # back to the pending ghost
-                    gb = pb
-                    gt = pt
-                    lost = plost
-                    lv = plv
-                    la = pla
-                    lc = plc
-                    ln = pln
-                    pon = False
+                if npd > 0 and not (gon and sp == gb and v == (lv if lost else hul[gb + 1])):
+                    d = npd - 1
+                    while d >= 0 and pg[d, _PB] <= sp:
+                        if (pg[d, _OK] != 0 and pg[d, _PB] == sp and pg[d, _PDN] == 0
+                                and v == (pg[d, _PLV] if pg[d, _PLOST] != 0 else hul[sp + 1])):
+                            break
+                        d -= 1
+                    if d >= 0 and pg[d, _PB] == sp:
+                        gon = True  # back to a pending ghost
+                        gb = sp
+                        gt = pg[d, _PT]
+                        lost = pg[d, _PLOST] != 0
+                        lv = pg[d, _PLV]
+                        la = pg[d, _PLA]
+                        lc = pg[d, _PLC]
+                        ln = pg[d, _PLN]
+                        pg[d, _OK] = 0
+                        while npd > 0 and pg[npd - 1, _OK] == 0:
+                            npd -= 1
                 if gon and sp == gb and gb >= tried and gt - gb >= jump_min:
                     if v == (lv if lost else hul[gb + 1]):
                         if lost:
-                            if pon:
-                                if gb + 1 == pdirty:
-                                    pdirty = -1  # restored
-                                elif gb + 1 == pb + 1:
-                                    if not plost:
-                                        plost = True
-                                        plv = hul[gb + 1]
-                                        pla = ang[gb + 1]
-                                        plc = conv[gb + 1]
-                                        pln = nb[gb + 1]
-                                elif gb + 1 <= pt and lv != hul[gb + 1]:
-                                    pon = False
+                            if npd > 0:
+                                _pending_write(pg, npd, gb + 1, lv, hul, ang, conv, nb)
                             hul[gb + 1] = lv
                             ang[gb + 1] = la
                             conv[gb + 1] = lc
@@ -433,9 +493,8 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
                             turns += 2
                             rm = wv1 > cum[v + 1]
                         if xs or rm:
-                            if pon and pb <= sp < pt and v == (
-                                    plv if (sp == pb and plost) else hul[sp + 1]):
-                                pon = False  # the pending ghost's chain is cut
+                            if npd > 0:
+                                _pending_unlink(pg, npd, sp, v, hul)
                             head[j] = nxt[m]
                             kill = i - 1
                             while kill >= v:
@@ -461,22 +520,8 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
                     cap = hul.shape[0]
             # Push u at p = sp + 1 (the ghost bookkeeping first).
             p = sp + 1
-            if pon:
-                if p == pdirty:
-                    if gon and lost and p == gb + 1 and u == lv:
-                        pdirty = -1  # the ghost's kept entry is back
-                elif p == pb + 1:
-                    if not plost:
-                        plost = True
-                        plv = hul[p]
-                        pla = ang[p]
-                        plc = conv[p]
-                        pln = nb[p]
-                elif p <= pt and u != hul[p]:
-                    if gon and not lost and p == gb + 1 and pdirty < 0:
-                        pdirty = p  # kept in l* just below
-                    else:
-                        pon = False
+            if npd > 0:
+                _pending_write(pg, npd, p, u, hul, ang, conv, nb)
             if gon:
                 if p == gb + 1:
                     if u == (lv if lost else hul[p]):  # never for u = i
@@ -492,8 +537,6 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
                         ln = nb[p]
                 else:
                     gon = False
-                    if pdirty >= 0:
-                        pon = False
             k = hul[sp - 1]
             turns += 1
             w = _add_turn(ang[sp], x, y, k, j, u)
