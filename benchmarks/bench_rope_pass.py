@@ -16,7 +16,8 @@ sizes.  The paper's pass is skipped once its predicted time for 3 runs
 at every size where both run.
 
 Families: the comb of Fig. 10 (``bench_ropes.comb``, teeth n/4, facets n/2),
-the same with every tip hanging just above the arch (``overhang=True``),
+the same with every tip hanging just above the arch (``overhang=True``) and
+with blunt tips of 5 vertices (teeth n/12),
 coastline-like polygons (``bench_engine.coastline``: random midpoint
 displacement, star-shaped; once with n base vertices, once with n/8 base
 vertices densified x8).
@@ -50,6 +51,8 @@ FAMILIES = [
     ("comb of Fig. 10", E.comb),
     ("comb of Fig. 10, tips just above the arch",
      lambda n: B.comb(max(2, n // 4), max(3, n - 2 * max(2, n // 4) - 5), overhang=True)),
+    ("comb of Fig. 10, blunt tips of 5 vertices",
+     lambda n: B.comb(max(2, n // 12), max(3, n // 2), tips=5)),
     ("coastline-like, n base vertices",
      lambda n: E.coastline(n, 0, np.random.default_rng(8))),
     ("coastline-like, n/8 base vertices densified x8",

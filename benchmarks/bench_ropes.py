@@ -238,7 +238,7 @@ def two_opt(n, rng):
 
 
 def comb(teeth, facets, overhang=False, W=10.0, H=10.0, b=1.0, c=1.0, a=1.0, h=5.0,
-         gap=0.05):
+         gap=0.05, tips=1):
     """A C-shaped part like the paper's Fig. 10 (CCW, start at (0, 0)).
 
     The lower arm's upper side is a faceted convex bump (``facets`` edges, a
@@ -249,7 +249,9 @@ def comb(teeth, facets, overhang=False, W=10.0, H=10.0, b=1.0, c=1.0, a=1.0, h=5
     tooth root's rope unwinds it.  ``overhang=False``: tips on one line
     above the top of the bump (teeth *facing* the surface).
     ``overhang=True``: each tip hangs ``gap`` above the bump, so its rope
-    wraps the bump almost down to the tip.  n = facets + 2 teeth + 5.
+    wraps the bump almost down to the tip.  ``tips`` > 1: blunt tips of that
+    many vertices (bulging downwards, not with ``overhang``).
+    n = facets + (tips + 1) teeth + 4.
     """
     pts = [(0.0, 0.0), (W, 0.0)]
     xs = np.linspace(W, c, facets + 1)
@@ -259,12 +261,18 @@ def comb(teeth, facets, overhang=False, W=10.0, H=10.0, b=1.0, c=1.0, a=1.0, h=5
     pts.append((c, top))
     xb = np.linspace(c, W, teeth + 1)
     for k in range(teeth):
-        xt = 0.5 * (xb[k] + xb[k + 1])
-        if overhang:
-            yt = b + h * np.sin(np.pi * (W - xt) / (W - c)) + gap
-        else:
-            yt = b + h + 0.5 * (top - b - h)
-        pts.append((xt, yt))
+        for m in range(tips):
+            if tips == 1:
+                xt = 0.5 * (xb[k] + xb[k + 1])
+            else:
+                xt = xb[k] + (0.3 + 0.4 * m / (tips - 1)) * (xb[k + 1] - xb[k])
+            if overhang:
+                yt = b + h * np.sin(np.pi * (W - xt) / (W - c)) + gap
+            else:
+                yt = b + h + 0.5 * (top - b - h)
+                if tips > 1:
+                    yt -= 0.1 * np.sin(np.pi * m / (tips - 1))
+            pts.append((xt, yt))
         if k < teeth - 1:
             pts.append((xb[k + 1], top))
     pts += [(W, top), (W, H), (0.0, H)]

@@ -23,6 +23,13 @@ left or goes straight at every vertex, by less than pi in total.
   "concave" entries), case C cannot fire when every skipped vertex lies
   strictly on one side of the line ``(i-1, i)``, which inside a convex run
   is decided exactly from the ends and one turning point (Lemma 2).
+* **Pending ghosts.**  When the top falls below a ghost's base, the stretch
+  just popped becomes the ghost and the old one is kept as *pending*
+  (``PENDING`` of them): case A resumes it once the top is back at its base
+  and the vertices linked there since are unlinked again (blunt comb tips).
+  A pending ghost is dropped when an entry it relies on changes for good; a
+  position overwritten by a newer ghost's first entry only marks it until
+  the same vertex is written back there (``DIRTY`` marks at most).
 
 Whatever cannot be certified is walked one step at a time as the paper
 does, so the result is the paper pass's result on every polygon; only the
