@@ -569,7 +569,7 @@ def section_turns(sizes, seed, log, max_trials=20):
             for t in range(trials):
                 rng = np.random.default_rng(seed * 1000 + 17 * n + t)
                 P = checked(gen(n, rng), kname)
-                st = ropes(P, validate=False).stats
+                st = ropes(P, validate=False, engine="paper").stats  # the paper's counts
                 c = st["ccw"]["turns"] / n
                 w = st["cw"]["turns"] / n
                 acc["ccw"].append(c)
@@ -637,7 +637,7 @@ def section_comb(sizes, budget, log):
             facets = max(3, n_target - 2 * teeth - 5)
             P = checked(comb(teeth, facets, overhang=overhang), "comb")
             n = len(P)
-            r = ropes(P)
+            r = ropes(P, engine="paper")  # the paper's counts
             st = r.stats
             vis = int(r.visible.sum())
             del r
