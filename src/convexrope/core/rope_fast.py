@@ -316,6 +316,22 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
     of the convex run ending at ``p``) and ``nb[p]`` (how many entries in
     ``2 .. p`` are concave in the sense of Fig. 9 case B: continuing along
     the boundary edge after them winds more than the boundary does).
+
+    ``jump_min`` (at least 2): the shortest ghost worth a galloping search and
+    the number of single pops before a binary one.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from convexrope.core.rope_pass import N_STATS, rope_pass
+    >>> from convexrope.core.validate import prepare
+    >>> p = prepare([(0, 0), (4, 0), (4, 4), (2, 1), (0, 4)], validate=False)
+    >>> src, hull = rope_pass_fast(p.x, p.y, np.zeros(N_STATS, np.int64))
+    >>> hull.tolist()
+    [0, 1, 2, 4]
+    >>> paper = rope_pass(p.x, p.y, np.zeros(N_STATS, np.int64))
+    >>> np.array_equal(src, paper[0]) and np.array_equal(hull, paper[1])
+    True
     """
     n = x.shape[0] - 1
     source = np.full(n + 1, -1, np.int64)
