@@ -11,7 +11,7 @@ import threading
 
 import numpy as np
 
-from ..config import PARALLEL_MIN_N
+from ..config import PARALLEL_MIN_N, kernel
 from ..errors import InvalidPolygonError
 from . import _assemble as A
 from . import raycast
@@ -177,10 +177,10 @@ def _analyse(prep: Prepared, threads: bool | None = None, certify: bool = False,
     # Sec. VI / heart.c: the CCW pass, and the CW pass as the CCW pass on the
     # mirrored (y -> -y), reversed polygon.
     (src_p, hull_p), (src_q, _) = _pair(
-        rope_pass if engine == "paper" else rope_pass_fast, (prep.x, prep.y, st_ccw),
-        (prep.xq, prep.yq, st_cw), threads
+        kernel(rope_pass if engine == "paper" else rope_pass_fast, n),
+        (prep.x, prep.y, st_ccw), (prep.xq, prep.yq, st_cw), threads
     )
-    corner = A.hull_corners(prep.x, prep.y, hull_p)
+    corner = kernel(A.hull_corners, n)(prep.x, prep.y, hull_p)
     if certify:
         why = ring_fault(prep.x, prep.y, hull_p[corner], order)
         if why is not None:
@@ -188,21 +188,31 @@ def _analyse(prep: Prepared, threads: bool | None = None, certify: bool = False,
                 f"the polygon cannot be simple: {why} (validate=True names the edges "
                 "that meet)"
             )
-    ccw, cw, vis, js = A.contacts(prep.x, prep.y, src_p, src_q)
+    ccw, cw, vis, js = kernel(A.contacts, n)(prep.x, prep.y, src_p, src_q)
     if engine == "paper":
         jq = (n - js) % n
         (kind_c, idx_c), (kind_w, idx_w) = _pair(
-            shoot_all,
+            kernel(shoot_all, n),
             (prep.x, prep.y, js, ccw[js], cw[js], st_sh),
             (prep.xq, prep.yq, jq, (n - cw[js]) % n, (n - ccw[js]) % n, st_sh2),
             threads,
         )
     else:
-        kind_c, idx_c, kind_w, idx_w = shoot_all_fast(
-            prep.x, prep.y, prep.xq, prep.yq, js, ccw[js], cw[js], raycast.LOCAL, st_sh
-        )
+        shoot = kernel(shoot_all_fast, n)
+        sj, s2j = ccw[js], cw[js]
+        m = js.shape[0]
+        kind_c, idx_c, kind_w, idx_w = (np.empty(m, np.int64) for _ in range(4))
+        # with threads: the contacts in two halves on two threads (each
+        # builds a box tree only if one of its pockets is long)
+        h = m // 2 if threads else m
+        _pair(shoot,
+              (prep.x, prep.y, prep.xq, prep.yq, js[:h], sj[:h], s2j[:h], raycast.LOCAL,
+               st_sh, kind_c[:h], idx_c[:h], kind_w[:h], idx_w[:h]),
+              (prep.x, prep.y, prep.xq, prep.yq, js[h:], sj[h:], s2j[h:], raycast.LOCAL,
+               st_sh2, kind_c[h:], idx_c[h:], kind_w[h:], idx_w[h:]),
+              threads)
     itype = np.int32 if n < 2**31 - 1 else np.int64
-    visible, sources, partial, hit_kind, hit_edge = A.compact(
+    visible, sources, partial, hit_kind, hit_edge = kernel(A.compact, n)(
         order, prep.input_ccw, ccw, cw, vis, js, kind_c, idx_c, kind_w, idx_w, itype
     )
     hb = order[hull_p].astype(itype)
