@@ -296,11 +296,13 @@ def _grow(hul, ang, conv, nb):
     a2 = np.zeros(cap, np.int64)
     c2 = np.zeros(cap, np.int64)
     b2 = np.zeros(cap, np.int64)
-    m = hul.shape[0]
-    h2[:m] = hul
-    a2[:m] = ang
-    c2[:m] = conv
-    b2[:m] = nb
+    # element by element: a slice assignment makes numba compile its shape
+    # check and error message (seconds of the first compile)
+    for k in range(hul.shape[0]):
+        h2[k] = hul[k]
+        a2[k] = ang[k]
+        c2[k] = conv[k]
+        b2[k] = nb[k]
     return h2, a2, c2, b2
 
 
@@ -427,7 +429,9 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
                 npd -= 1
             if gon and gt - gb >= jump_min:
                 if npd == PENDING:
-                    pg[:-1] = pg[1:].copy()
+                    for r in range(PENDING - 1):  # drop the oldest
+                        for c in range(_COLS):
+                            pg[r, c] = pg[r + 1, c]
                     npd -= 1
                 pg[npd, _OK] = 1
                 pg[npd, _PB] = gb
