@@ -196,8 +196,8 @@ def main(argv=None):
         ("coastline-like, not densified",
          lambda n: coastline(n, 0, np.random.default_rng(8)),
          [2**14, 2**17] if args.quick else [2**14, 2**17, 2**20], 10**6),
-        ("comb of Fig. 10", comb, [3_000, 10_000] if args.quick else [3_000, 10_000, 30_000],
-         10_000),
+        ("comb of Fig. 10", comb,
+         [3_000, 10_000] if args.quick else [10_000, 100_000, 1_000_000], 10_000),
     ]
     lines = ["# convexrope engine benchmark", "",
              f"- Command: `python benchmarks/bench_engine.py{' --quick' if args.quick else ''}"

@@ -32,15 +32,7 @@ from convexrope.testing import check_ropes
 _FIELDS = ("hull", "hull_boundary", "visible", "ccw_source", "cw_source",
            "raw_ccw_source", "raw_cw_source", "arc_start", "arc_end")
 
-GENERATORS = {
-    "star": lambda R: G.random_star(R, R.randint(3, 40)),
-    "star_float": lambda R: G.random_star(R, R.randint(3, 40), integer=False),
-    "two_opt": lambda R: G.two_opt(R, R.randint(3, 25)),
-    "space_partition": lambda R: G.space_partition(R, R.randint(3, 40)),
-    "grid_walk": lambda R: G.grid_walk(R, R.randint(4, 50)),
-    "degenerate": lambda R: G.degenerate(R, R.randint(4, 30)),
-    "near_degenerate": lambda R: G.near_degenerate(R, R.randint(4, 20)),
-}
+GENERATORS = G.generators(0.65)
 
 FIXED = {
     **{f"fixture_{k}": v for k, v in G.FIXTURES.items()},

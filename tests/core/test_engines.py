@@ -49,16 +49,7 @@ def differences(pts) -> list[str]:
     return out
 
 
-GENERATORS = {
-    "star": lambda R: G.random_star(R, R.randint(3, 60)),
-    "star_float": lambda R: G.random_star(R, R.randint(3, 60), integer=False),
-    "two_opt": lambda R: G.two_opt(R, R.randint(3, 40)),
-    "space_partition": lambda R: G.space_partition(R, R.randint(3, 60)),
-    "grid_walk": lambda R: G.grid_walk(R, R.randint(4, 80)),
-    "degenerate": lambda R: G.degenerate(R, R.randint(4, 40)),
-    "near_degenerate": lambda R: G.near_degenerate(R, R.randint(4, 25)),
-    "paper": lambda R: G.paper_random(R),
-}
+GENERATORS = G.generators()
 
 FIXED = {
     **{f"fixture_{k}": v for k, v in G.FIXTURES.items()},

@@ -665,3 +665,23 @@ def radial_coastline(rng, base, densify=0, rough=0.35):
             q += [p, (0.5 * (p[0] + o[0]), 0.5 * (p[1] + o[1]))]
         pts = q
     return pts
+
+
+def generators(scale: float = 1.0) -> dict:
+    """The random generators of the differential tests, by name: each takes a
+    ``random.Random`` and draws a polygon; ``scale`` shrinks their largest
+    sizes (the interpreted-kernel tests use smaller polygons)."""
+
+    def up_to(lo, hi):
+        return lo, max(lo, int(hi * scale))
+
+    return {
+        "star": lambda R: random_star(R, R.randint(*up_to(3, 60))),
+        "star_float": lambda R: random_star(R, R.randint(*up_to(3, 60)), integer=False),
+        "two_opt": lambda R: two_opt(R, R.randint(*up_to(3, 40))),
+        "space_partition": lambda R: space_partition(R, R.randint(*up_to(3, 60))),
+        "grid_walk": lambda R: grid_walk(R, R.randint(*up_to(4, 80))),
+        "degenerate": lambda R: degenerate(R, R.randint(*up_to(4, 40))),
+        "near_degenerate": lambda R: near_degenerate(R, R.randint(*up_to(4, 25))),
+        "paper": lambda R: paper_random(R),
+    }
