@@ -364,5 +364,5 @@ def _compiled(k, cached: bool | None = None):
             if _POLICY.notice is not None:
                 _POLICY.notice(
                     "compiling the numba kernels (once per installation "
-                    "and numba cache; about 20 s, 50 s with the grasp kernels)")
+                    "and numba cache; about 25 s, 60 s with the grasp kernels)")
     return d
