@@ -214,8 +214,6 @@ class _Policy:
 
     def current(self) -> str:
         if self.mode is None:
-            import os
-
             mode = os.environ.get(JIT_ENV, "auto").strip().lower() or "auto"
             if mode not in JIT_MODES:
                 raise ValueError(
@@ -225,8 +223,6 @@ class _Policy:
 
 
 def _stderr_notice(message: str) -> None:
-    import sys
-
     print(f"convexrope: {message}", file=sys.stderr, flush=True)
 
 
