@@ -90,10 +90,12 @@ def ropes(vertices, *, validate: bool = True, engine: str = "fast") -> Ropes:
     prep = prepare(vertices, validate=False)
     fault = None
     if validate and prep.n >= PARALLEL_MIN_N:
-        # the exact simplicity sweep runs on the second core meanwhile
+        # the exact simplicity sweep runs on a thread of its own meanwhile,
+        # beside the analysis's two (paired runs on 3e4-1.3e5-vertex
+        # coastline-like polygons: 0.72-0.79x the time with one analysis thread)
         fut = _Beside(simplicity_fault, prep)
         try:
-            result = _analyse(prep, threads=False, engine=engine)
+            result = _analyse(prep, threads=True, engine=engine)
         except ValueError:
             result = None
         fault = fut.result()
