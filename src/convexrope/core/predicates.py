@@ -122,6 +122,10 @@ def orient(x, y, i, j, k):
 @jit
 def orient_xy(ax, ay, bx, by, cx, cy):
     """Sign of the turn a -> b -> c: +1 left (CCW), -1 right, 0 collinear."""
+    if (cx == ax and cy == ay) or (cx == bx and cy == by):
+        # c is a or b (edges that share an end): exactly 0, which the float
+        # filter cannot certify, so it would take the exact path
+        return 0
     return diffprod_sign(bx, ax, cy, ay, by, ay, cx, ax)
 
 

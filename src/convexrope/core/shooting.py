@@ -24,7 +24,10 @@ def in_open_arc(jx, jy, ax, ay, sx, sy, bx, by):
     """Whether the direction p_j - p_s lies strictly inside the open arc that
     runs counterclockwise from direction p_a - p_j to direction p_b - p_j."""
     ab = cross_xy(jx, jy, ax, ay, jx, jy, bx, by)
-    ad = cross_xy(jx, jy, ax, ay, sx, sy, jx, jy)
+    # s = a (the rope arrives along the edge from a, the common case) makes
+    # ad exactly 0; the float filter cannot see that and would take the
+    # exact path for it
+    ad = 0 if sx == ax and sy == ay else cross_xy(jx, jy, ax, ay, sx, sy, jx, jy)
     if ab > 0:
         return ad > 0 and cross_xy(sx, sy, jx, jy, jx, jy, bx, by) > 0
     if ab < 0:
