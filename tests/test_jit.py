@@ -22,15 +22,13 @@ from pathlib import Path
 import numpy as np
 import polygons as G
 import pytest
+from results import ropes_differences
 
 import convexrope
 from convexrope import config
 from convexrope.examples import EXAMPLES
 from convexrope.io import to_json
 from convexrope.testing import check_ropes
-
-_FIELDS = ("hull", "hull_boundary", "visible", "ccw_source", "cw_source",
-           "raw_ccw_source", "raw_cw_source", "arc_start", "arc_end")
 
 GENERATORS = G.generators(0.65)
 
@@ -43,15 +41,7 @@ FIXED = {
 
 
 def _ropes_equal(a, b) -> list[str]:
-    out = [f for f in _FIELDS
-           if not np.array_equal(getattr(a, f), getattr(b, f), equal_nan=True)]
-    for sense in ("ccw", "cw"):
-        sa, sb = a.shadow(sense), b.shadow(sense)
-        out += [f"{sense}_shadow.{f}" for f in sa._fields
-                if not np.array_equal(getattr(sa, f), getattr(sb, f), equal_nan=True)]
-    if a.stats != b.stats:
-        out.append("stats")
-    return out
+    return ropes_differences(a, b) + (["stats"] if a.stats != b.stats else [])
 
 
 def _both(fn):

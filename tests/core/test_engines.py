@@ -24,6 +24,7 @@ import polygons as G
 import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
+from results import ropes_differences
 
 import convexrope
 from convexrope.core import raycast
@@ -32,21 +33,10 @@ from convexrope.core.rope_pass import N_STATS, STAT_PUSHES, rope_pass
 from convexrope.core.validate import prepare
 from convexrope.testing import check_ropes
 
-_FIELDS = ("hull", "hull_boundary", "visible", "ccw_source", "cw_source",
-           "raw_ccw_source", "raw_cw_source", "arc_start", "arc_end")
-
 
 def differences(pts) -> list[str]:
     """Every field in which the two engines differ on ``pts``."""
-    a = convexrope.ropes(pts, engine="paper")
-    b = convexrope.ropes(pts)
-    out = [f for f in _FIELDS
-           if not np.array_equal(getattr(a, f), getattr(b, f), equal_nan=True)]
-    for sense in ("ccw", "cw"):
-        sa, sb = a.shadow(sense), b.shadow(sense)
-        out += [f"{sense}_shadow.{f}" for f in sa._fields
-                if not np.array_equal(getattr(sa, f), getattr(sb, f), equal_nan=True)]
-    return out
+    return ropes_differences(convexrope.ropes(pts, engine="paper"), convexrope.ropes(pts))
 
 
 GENERATORS = G.generators()
@@ -268,10 +258,5 @@ def test_two_threads_give_what_one_gives(gen, threshold):
         R = random.Random(f"threads-{gen}-{k}")
         prep = prepare(G.reorient(R, GENERATORS[gen](R)))
         a, b = _analyse(prep, threads=False), _analyse(prep, threads=True)
-        assert [f for f in _FIELDS
-                if not np.array_equal(getattr(a, f), getattr(b, f), equal_nan=True)] == []
+        assert ropes_differences(a, b) == []
         assert a.stats == b.stats
-        for sense in ("ccw", "cw"):
-            sa, sb = a.shadow(sense), b.shadow(sense)
-            assert all(np.array_equal(getattr(sa, f), getattr(sb, f), equal_nan=True)
-                       for f in sa._fields)
