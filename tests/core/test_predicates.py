@@ -11,8 +11,12 @@ from hypothesis import strategies as st
 from convexrope.core.predicates import orient_xy
 from convexrope.core.shooting import in_open_arc
 
+# Magnitudes the engine hands the predicates: it scales every part and
+# refuses coordinates more than 2**400 times smaller than the largest
+# (config.MIN_RELATIVE_MAGNITUDE), so that no product underflows.
 _COORD = st.one_of(st.integers(-3, 3).map(float),
-                   st.floats(-1e3, 1e3, allow_nan=False, allow_infinity=False))
+                   st.floats(-1e3, 1e3, allow_nan=False, allow_infinity=False).filter(
+                       lambda v: v == 0 or abs(v) > 2.0**-300))
 _POINT = st.tuples(_COORD, _COORD)
 
 
