@@ -151,7 +151,7 @@ def test_modes_are_checked(monkeypatch):
     pol = config._Policy()
     monkeypatch.setattr(config, "_POLICY", pol)
     monkeypatch.setenv(config.JIT_ENV, "sometimes")
-    with pytest.raises(ValueError, match="CONVEXROPE_JIT"):
+    with pytest.raises(convexrope.errors.ConfigurationError, match="CONVEXROPE_JIT"):
         convexrope.ropes([(0, 0), (1, 0), (0, 1)])
 
 
@@ -192,3 +192,11 @@ def test_compiled_mode_compiles_with_a_note(tmp_path):
     assert p.returncode == 0 and p.stdout.strip() == "True", p.stderr
     assert p.stderr.count("compiling") == 1
     assert _cached_files(tmp_path) != []
+
+
+def test_a_bad_mode_is_a_usage_error_on_the_command_line(tmp_path):
+    out = _run(["ropes"], tmp_path, CONVEXROPE_JIT="sometimes")
+    assert out.returncode == 2
+    assert out.stderr.strip() == ("error: the environment variable CONVEXROPE_JIT='sometimes' "
+                                  "must be one of auto, compiled, interpreted")
+    assert out.stdout == ""

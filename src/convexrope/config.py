@@ -21,6 +21,8 @@ import os
 import sys
 import threading
 
+from .errors import ConfigurationError
+
 __all__ = ["jit", "PARALLEL_MIN_N", "MIN_RELATIVE_MAGNITUDE", "DEFAULT_TOLERANCE",
            "MAX_NESTING", "FLATTEN_POINTS_PER_BYTE", "FLATTEN_MIN_POINTS", "MAX_CSV_FIELD",
            "DXF_ENTITIES_PER_BYTE", "DXF_MIN_ENTITIES"]
@@ -216,8 +218,9 @@ class _Policy:
         if self.mode is None:
             mode = os.environ.get(JIT_ENV, "auto").strip().lower() or "auto"
             if mode not in JIT_MODES:
-                raise ValueError(
-                    f"{JIT_ENV}={mode!r}: must be one of {', '.join(JIT_MODES)}")
+                raise ConfigurationError(
+                    f"the environment variable {JIT_ENV}={mode!r} must be one of "
+                    f"{', '.join(JIT_MODES)}")
             self.mode = mode
         return self.mode
 

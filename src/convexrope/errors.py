@@ -40,7 +40,8 @@ from types import ModuleType
 __all__ = [
     "ConvexRopeError", "InvalidPolygonError", "ParseError", "UnknownFormatError",
     "MissingDependencyError", "MeshError", "SectionError", "ImageError", "CertificateError",
-    "ConvexRopeWarning", "SectionWarning", "ImageWarning", "missing", "require",
+    "ConfigurationError", "ConvexRopeWarning", "SectionWarning", "ImageWarning", "missing",
+    "require",
 ]
 
 
@@ -124,6 +125,11 @@ class CertificateError(ConvexRopeError, AssertionError):
     :func:`convexrope.testing.check_ropes` certifies (a corrupted result, or a
     bug: please report it).  It is also an ``AssertionError``, so test
     runners report it as a failed check."""
+
+
+class ConfigurationError(ConvexRopeError):
+    """A setting of convexrope (an environment variable such as
+    ``CONVEXROPE_JIT``) has a value it does not know."""
 
 
 class ConvexRopeWarning(UserWarning):

@@ -25,6 +25,7 @@ import click
 from .. import io as cio
 from ..config import set_compile_notice
 from ..errors import (
+    ConfigurationError,
     ConvexRopeError,
     InvalidPolygonError,
     MissingDependencyError,
@@ -51,7 +52,7 @@ EPILOG = (
 )
 
 #: Errors that are the caller's usage (exit code 2).
-USAGE_ERRORS: tuple = (MissingDependencyError, UnknownFormatError)
+USAGE_ERRORS: tuple = (MissingDependencyError, UnknownFormatError, ConfigurationError)
 #: Errors of the input (exit code 1, the message alone).
 INPUT_ERRORS: tuple = (ConvexRopeError, OSError)
 #: For ``mesh`` and ``image``, whose readers (trimesh, scikit-image, Pillow)
