@@ -23,7 +23,12 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 from paths import SRC
 
-from convexrope.core.simple import _lex_order, find_intersection, find_intersection_ordered
+from convexrope.core.simple import (
+    _lex_order,
+    find_intersection,
+    find_intersection_ordered,
+    lex_order,
+)
 
 ULP = 2.0**-53  # half the spacing of the floats in [0.5, 1)
 
@@ -521,11 +526,24 @@ def test_disable_jit_subprocess():
 
 @_SETTINGS
 @given(st.lists(st.tuples(st.integers(0, 4), st.integers(0, 4)), min_size=3, max_size=12))
-def test_numpy_lexsort_is_the_sweep_order(points):
-    """The shell passes ``np.lexsort((y, x))``: the same stable order as the
-    kernel's own merge sort, ties included, so both give the same pair."""
+def test_numpy_order_is_the_sweep_order(points):
+    """The shell passes :func:`lex_order`: the same stable order as the
+    kernel's own merge sort and as ``np.lexsort``, ties included (equal x,
+    equal points, -0.0 and 0.0), so both give the same pair."""
     a = np.asarray(points, dtype=np.float64)
     x, y = np.ascontiguousarray(a[:, 0]), np.ascontiguousarray(a[:, 1])
-    order = np.lexsort((y, x))
+    order = lex_order(x, y)
     assert order.tolist() == _lex_order(x, y).tolist()
+    assert order.tolist() == np.lexsort((y, x)).tolist()
     assert find_intersection_ordered(x, y, order) == find_intersection(x, y)
+    # signed zeros compare equal: the same runs as lexsort's
+    xz = np.where(x == 0, -0.0, x)
+    assert lex_order(xz, y).tolist() == np.lexsort((y, xz)).tolist()
+
+
+@pytest.mark.parametrize("n", [1000, 100_000])
+def test_numpy_order_on_large_tied_and_untied_input(n):
+    rng = np.random.default_rng(n)
+    for x in (rng.random(n), np.floor(rng.random(n) * 50)):
+        y = np.floor(rng.random(n) * 7)
+        assert np.array_equal(lex_order(x, y), np.lexsort((y, x)))

@@ -94,7 +94,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..config import jit
-from .predicates import diffprod_sign, orient
+from .predicates import diffprod_sign, orient_xy
 
 # Treap priorities come from a linear congruential generator modulo 2**31
 # (glibc's constants).  All its products stay below 2**62, so the arithmetic is
@@ -105,12 +105,16 @@ _LCG_ADD = 12345
 _LCG_MASK = 2**31 - 1
 _LCG_SEED = 20240607
 
-# One row of the status table per edge (node id == edge id), 64 bytes, so that
-# one step of the binary search touches a single cache line.  ``sx, sy`` and
-# ``tx, ty`` are the coordinates of the edge's start and stop vertex; ``lo`` /
-# ``hi`` the child subtrees below / above, ``par`` the parent, ``prev`` /
-# ``next`` the status edges just below / above (-1 for none); ``prio`` the heap
-# priority (a parent's is larger than its children's).
+# One row of the status table per *slot*, 64 bytes, so that one step of the
+# binary search touches a single cache line.  A slot holds one status edge at
+# a time: ``edge`` is its index, ``sx, sy`` and ``tx, ty`` the coordinates of
+# its start and stop vertex; ``lo`` / ``hi`` the child subtrees below / above,
+# ``par`` the parent, ``prev`` / ``next`` the slots just below / above (-1 for
+# none); ``prio`` the heap priority (a parent's is larger than its
+# children's).  At a pass-through vertex the starting edge takes over the
+# stopping edge's slot in place (only that row is written), and a slot freed
+# by a deletion is reused, so the rows touched are as many as the status
+# ever holds at once, not n.
 _NODE = np.dtype(
     [
         ("sx", np.float64),
@@ -123,7 +127,8 @@ _NODE = np.dtype(
         ("prio", np.int32),
         ("prev", np.int32),
         ("next", np.int32),
-        ("pad", np.int32, (2,)),
+        ("edge", np.int32),
+        ("pad", np.int32),
     ],
     align=True,
 )
@@ -175,26 +180,60 @@ def _lex_order(x, y):
     return order
 
 
+def lex_order(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """The order :func:`_lex_order` computes (by ``(x, y)``, ties by index),
+    in numpy, for the shell.
+
+    ``np.argsort`` on one float64 key is vectorised (about 30 ms at 10^6,
+    against about 250 ms for ``np.lexsort((y, x))``); its order among equal
+    ``x`` is arbitrary, so every run of equal ``x`` is then sorted again by
+    ``(y, index)``.  Only exact comparisons of raw coordinates, and the
+    result is the unique order by ``(x, y, index)``: exactly the stable
+    lexicographic order.
+    """
+    order = np.argsort(x)
+    xs = x[order]
+    tie = xs[1:] == xs[:-1]
+    if not tie.any():
+        return order
+    k = np.flatnonzero(tie)
+    inrun = np.zeros(x.shape[0], dtype=bool)
+    inrun[k] = True
+    inrun[k + 1] = True
+    pos = np.flatnonzero(inrun)
+    # run number of every position: the breaks (x changes) before it
+    run = np.concatenate(([0], np.cumsum(~tie)))[pos]
+    sub = order[pos]
+    order[pos] = sub[np.lexsort((sub, y[sub], run))]
+    return order
+
+
 # ---------------------------------------------------------------------------
 # Exact pair test
 # ---------------------------------------------------------------------------
 
 
 @jit
-def _meet_illegally(x, y, rank, n, e, f):
-    """Whether edges ``e`` and ``f`` meet although a simple ring forbids it.
+def _lex_less(ax, ay, bx, by):
+    """Whether point a comes before point b lexicographically by (x, y)."""
+    return ax < bx or (ax == bx and ay < by)
+
+
+@jit
+def _meet_illegally(tree, n, p, q):
+    """Whether the edges in status slots ``p`` and ``q`` meet although a
+    simple ring forbids it.
 
     Parameters
     ----------
-    x, y : ndarray of float64
-        Vertex coordinates.
-    rank : ndarray of int64
-        Lexicographic rank of every vertex.  All vertices must be distinct
-        points, so that along any line the rank order is the order on the line.
+    tree : ndarray of ``_NODE``
+        Status table; each slot holds its edge's index and the coordinates
+        of its start (lexicographically smaller) and stop vertex.
     n : int
         Number of vertices.
-    e, f : int
-        Edge indices.
+    p, q : int
+        Slots.  All vertices must be distinct points, so that along any line
+        the lexicographic order is the order on the line.
 
     Returns
     -------
@@ -202,31 +241,52 @@ def _meet_illegally(x, y, rank, n, e, f):
         For consecutive edges: whether they overlap in more than their shared
         vertex (collinear and folding back).  For all other pairs: whether the
         closed segments meet at all (crossing, touching or overlapping).
+
+    Notes
+    -----
+    Only the slots' rows are read, which the caller has just touched (the
+    coordinates are where the search reads them); the orientation tests do
+    not depend on which end of an edge comes first, and positions along a
+    common line are compared lexicographically.
     """
+    P = tree[p]
+    Q = tree[q]
+    e = P["edge"]
+    f = Q["edge"]
     if e == f:
         return False
-    a = e
-    b = e + 1 if e + 1 < n else 0
-    c = f
-    d = f + 1 if f + 1 < n else 0
-    # Consecutive edges: shared vertex s, far ends u and w.
-    if b == c or d == a:
-        if b == c:
-            s, u, w = b, a, d
+    ax = P["sx"]
+    ay = P["sy"]
+    bx = P["tx"]
+    by = P["ty"]
+    cx = Q["sx"]
+    cy = Q["sy"]
+    dx = Q["tx"]
+    dy = Q["ty"]
+    e1 = e + 1 if e + 1 < n else 0
+    f1 = f + 1 if f + 1 < n else 0
+    if e1 == f or f1 == e:
+        # Consecutive edges: shared vertex s (the one point they have in
+        # common, as all vertices are distinct), far ends u and w.
+        if (ax == cx and ay == cy) or (ax == dx and ay == dy):
+            sx, sy, ux, uy = ax, ay, bx, by
         else:
-            s, u, w = a, b, c
-        if orient(x, y, u, s, w) != 0:
+            sx, sy, ux, uy = bx, by, ax, ay
+        if cx == sx and cy == sy:
+            wx, wy = dx, dy
+        else:
+            wx, wy = cx, cy
+        if orient_xy(ux, uy, sx, sy, wx, wy) != 0:
             return False
-        # Collinear: they overlap iff u and w lie on the same side of s along
-        # the line, i.e. on the same side of s in rank order.
-        return (rank[u] > rank[s]) == (rank[w] > rank[s])
+        # Collinear: they overlap iff u and w lie on the same side of s.
+        return _lex_less(sx, sy, ux, uy) == _lex_less(sx, sy, wx, wy)
     # General pair of closed segments [a, b] and [c, d].
-    o1 = orient(x, y, a, b, c)
-    o2 = orient(x, y, a, b, d)
+    o1 = orient_xy(ax, ay, bx, by, cx, cy)
+    o2 = orient_xy(ax, ay, bx, by, dx, dy)
     if o1 == o2 and o1 != 0:
         return False  # c and d strictly on the same side of line ab
-    o3 = orient(x, y, c, d, a)
-    o4 = orient(x, y, c, d, b)
+    o3 = orient_xy(cx, cy, dx, dy, ax, ay)
+    o4 = orient_xy(cx, cy, dx, dy, bx, by)
     if o3 == o4 and o3 != 0:
         return False  # a and b strictly on the same side of line cd
     if o1 != 0 or o2 != 0 or o3 != 0 or o4 != 0:
@@ -234,13 +294,9 @@ def _meet_illegally(x, y, rank, n, e, f):
         # one side of the other's line) not parallel, and each segment reaches
         # the other's line: both contain the common point of the lines.
         return True
-    # All four points collinear: the segments meet iff their rank ranges
-    # (their ranges along the common line) overlap.
-    lo1 = min(rank[a], rank[b])
-    hi1 = max(rank[a], rank[b])
-    lo2 = min(rank[c], rank[d])
-    hi2 = max(rank[c], rank[d])
-    return max(lo1, lo2) <= min(hi1, hi2)
+    # All four points collinear, each segment from its start to its stop in
+    # lexicographic order: they meet iff neither ends before the other starts.
+    return not (_lex_less(bx, by, cx, cy) or _lex_less(dx, dy, ax, ay))
 
 
 # ---------------------------------------------------------------------------
@@ -468,47 +524,33 @@ def _delete(e, tree, root):
 
 
 @jit
-def _replace(old, new, tree, root):
-    """Put edge ``new`` into the status slot of edge ``old`` (``O(1)``).
+def _fresh(slot, prio, tree):
+    """Make ``slot`` an unlinked node of priority ``prio``."""
+    rec = tree[slot]
+    rec["prio"] = prio
+    rec["par"] = -1
+    rec["lo"] = -1
+    rec["hi"] = -1
+    rec["prev"] = -1
+    rec["next"] = -1
 
-    Used at a vertex where ``old`` stops and ``new`` starts: once the sweep
-    reaches that vertex without a detection, no other status edge passes
-    through it (see the module docstring), so ``new`` belongs exactly where
-    ``old`` was.  ``new`` also takes over the priority of ``old``.
 
-    Returns
-    -------
-    below, above : int
-        The neighbours of ``new`` in the status (``-1`` for none).
+@jit
+def _put(slot, e, ax, ay, bx, by, tree):
+    """Write edge ``e``, from ``a`` to ``b`` (start and stop), into ``slot``.
+
+    Used on a new slot before it is inserted, and at a vertex where the
+    slot's edge stops and ``e`` starts: once the sweep reaches that vertex
+    without a detection, no other status edge passes through it (see the
+    module docstring), so ``e`` belongs exactly where the stopping edge was,
+    with its links and priority.
     """
-    src = tree[old]
-    dst = tree[new]
-    dst["lo"] = src["lo"]
-    dst["hi"] = src["hi"]
-    dst["par"] = src["par"]
-    dst["prio"] = src["prio"]
-    dst["prev"] = src["prev"]
-    dst["next"] = src["next"]
-    lo = dst["lo"]
-    if lo != -1:
-        tree[lo]["par"] = new
-    hi = dst["hi"]
-    if hi != -1:
-        tree[hi]["par"] = new
-    p = dst["par"]
-    if p == -1:
-        root[0] = new
-    elif tree[p]["lo"] == old:
-        tree[p]["lo"] = new
-    else:
-        tree[p]["hi"] = new
-    below = dst["prev"]
-    above = dst["next"]
-    if below != -1:
-        tree[below]["next"] = new
-    if above != -1:
-        tree[above]["prev"] = new
-    return below, above
+    rec = tree[slot]
+    rec["edge"] = e
+    rec["sx"] = ax
+    rec["sy"] = ay
+    rec["tx"] = bx
+    rec["ty"] = by
 
 
 # ---------------------------------------------------------------------------
@@ -568,7 +610,7 @@ def find_intersection(x, y):
 @jit(nogil=True)
 def find_intersection_ordered(x, y, order):
     """:func:`find_intersection`, given the lexicographic order of the
-    vertices (``np.lexsort((y, x))``, which is :func:`_lex_order`'s stable
+    vertices (:func:`lex_order`, which is :func:`_lex_order`'s stable
     order).  The shell computes that order with numpy, so that a first
     compile does not compile numba's merge sort (about 3 s)."""
     n = x.shape[0]
@@ -585,90 +627,110 @@ def find_intersection_ordered(x, y, order):
         if x[k] == x[k1] and y[k] == y[k1]:
             return _pair(k, k1)
 
-    # 2. Lexicographic order and ranks.  Coincident vertices u, w are not
-    #    consecutive (step 1), so edges u and w are not consecutive either,
-    #    and both contain the common point.
-    rank = np.empty(n, dtype=np.int64)
-    for t in range(n):
+    # 2. Lexicographic order.  Coincident vertices u, w are not consecutive
+    #    (step 1), so edges u and w are not consecutive either, and both
+    #    contain the common point.  From here on the lexicographic order of
+    #    the vertices is a strict order of points.
+    u = order[0]
+    for t in range(1, n):
         v = order[t]
-        rank[v] = t
-        if t > 0:
-            u = order[t - 1]
-            if x[u] == x[v] and y[u] == y[v]:
-                return _pair(u, v)
+        if x[u] == x[v] and y[u] == y[v]:
+            return _pair(u, v)
+        u = v
 
-    # Start / stop vertex of each edge (lower / higher rank), and the status
-    # table with the edges' coordinates and LCG priorities.
-    stop = np.empty(n, dtype=np.int64)
+    # The status table and the slot of every edge in it.  Rows are written
+    # when a slot is first used (np.empty touches no memory before that).
     tree = np.empty(n, dtype=_NODE)
+    slot_of = np.empty(n, dtype=np.int32)
+    free = np.empty(n, dtype=np.int32)  # slots freed by deletions, reused first
+    nfree = 0
+    used = 0
     state = _LCG_SEED
-    for k in range(n):
-        k1 = k + 1 if k + 1 < n else 0
-        if rank[k] < rank[k1]:
-            a, b = k, k1
-        else:
-            a, b = k1, k
-        stop[k] = b
-        rec = tree[k]
-        rec["sx"] = x[a]
-        rec["sy"] = y[a]
-        rec["tx"] = x[b]
-        rec["ty"] = y[b]
-        rec["lo"] = -1
-        rec["hi"] = -1
-        rec["par"] = -1
-        rec["prev"] = -1
-        rec["next"] = -1
-        state = (state * _LCG_MUL + _LCG_ADD) & _LCG_MASK
-        rec["prio"] = state
     root = np.full(1, -1, dtype=np.int64)
 
     # 3. Sweep the vertices in rank order.  At vertex v, edge e_in = (v-1, v)
-    #    and edge e_out = (v, v+1) each start or stop.
+    #    and edge e_out = (v, v+1) each start or stop: an edge stops at v when
+    #    its other end comes first lexicographically.
     for t in range(n):
         v = order[t]
-        e_in = v - 1 if v > 0 else n - 1
+        vp = v - 1 if v > 0 else n - 1
+        vn = v + 1 if v + 1 < n else 0
+        vx = x[v]
+        vy = y[v]
+        px = x[vp]
+        py = y[vp]
+        qx = x[vn]
+        qy = y[vn]
+        e_in = vp
         e_out = v
-        in_stops = stop[e_in] == v
-        out_stops = stop[e_out] == v
+        in_stops = _lex_less(px, py, vx, vy)
+        out_stops = _lex_less(qx, qy, vx, vy)
         if in_stops != out_stops:
             # Pass-through vertex: the starting edge takes the slot of the
             # stopping one (the two meet at v only, legally).
             if in_stops:
                 f = e_out
-                below, above = _replace(e_in, e_out, tree, root)
+                k = slot_of[e_in]
+                _put(k, e_out, vx, vy, qx, qy, tree)
             else:
                 f = e_in
-                below, above = _replace(e_out, e_in, tree, root)
-            if below != -1 and _meet_illegally(x, y, rank, n, below, f):
-                return _pair(below, f)
-            if above != -1 and _meet_illegally(x, y, rank, n, f, above):
-                return _pair(f, above)
+                k = slot_of[e_out]
+                _put(k, e_in, vx, vy, px, py, tree)
+            slot_of[f] = k
+            below = tree[k]["prev"]
+            above = tree[k]["next"]
+            if below != -1 and _meet_illegally(tree, n, below, k):
+                return _pair(tree[below]["edge"], f)
+            if above != -1 and _meet_illegally(tree, n, k, above):
+                return _pair(f, tree[above]["edge"])
         elif in_stops:
             # Both stop here: delete both, testing each new adjacency.
             for e in (e_in, e_out):
-                below, above = _delete(e, tree, root)
+                k = slot_of[e]
+                below, above = _delete(k, tree, root)
+                free[nfree] = k
+                nfree += 1
                 if below != -1 and above != -1:
-                    if _meet_illegally(x, y, rank, n, below, above):
-                        return _pair(below, above)
+                    if _meet_illegally(tree, n, below, above):
+                        return _pair(tree[below]["edge"], tree[above]["edge"])
         else:
             # Both start here.  The first is placed by a binary search, which
             # also catches a status edge through v (a touch).
-            hit, below, above = _insert(e_in, tree, root)
+            if nfree > 0:
+                nfree -= 1
+                k = free[nfree]
+            else:
+                k = used
+                used += 1
+            if nfree > 0:
+                nfree -= 1
+                k2 = free[nfree]
+            else:
+                k2 = used
+                used += 1
+            state = (state * _LCG_MUL + _LCG_ADD) & _LCG_MASK
+            _fresh(k, state, tree)
+            state = (state * _LCG_MUL + _LCG_ADD) & _LCG_MASK
+            _fresh(k2, state, tree)
+            _put(k, e_in, vx, vy, px, py, tree)
+            _put(k2, e_out, vx, vy, qx, qy, tree)
+            slot_of[e_in] = k
+            slot_of[e_out] = k2
+            hit, below, above = _insert(k, tree, root)
             if hit != -1:
-                return _pair(hit, e_in)
-            if below != -1 and _meet_illegally(x, y, rank, n, below, e_in):
-                return _pair(below, e_in)
-            if above != -1 and _meet_illegally(x, y, rank, n, e_in, above):
-                return _pair(e_in, above)
+                return _pair(tree[hit]["edge"], e_in)
+            if below != -1 and _meet_illegally(tree, n, below, k):
+                return _pair(tree[below]["edge"], e_in)
+            if above != -1 and _meet_illegally(tree, n, k, above):
+                return _pair(e_in, tree[above]["edge"])
             # The second goes right beside the first, on the side its
             # direction says; collinear directions mean a fold-back.
-            side = orient(x, y, v, stop[e_in], stop[e_out])
+            side = orient_xy(vx, vy, px, py, qx, qy)
             if side == 0:
                 return _pair(e_in, e_out)
-            below, above = _insert_beside(e_in, e_out, side > 0, tree, root)
-            if below != -1 and _meet_illegally(x, y, rank, n, below, e_out):
-                return _pair(below, e_out)
-            if above != -1 and _meet_illegally(x, y, rank, n, e_out, above):
-                return _pair(e_out, above)
+            below, above = _insert_beside(k, k2, side > 0, tree, root)
+            if below != -1 and _meet_illegally(tree, n, below, k2):
+                return _pair(tree[below]["edge"], e_out)
+            if above != -1 and _meet_illegally(tree, n, k2, above):
+                return _pair(e_out, tree[above]["edge"])
     return -1, -1

@@ -28,7 +28,7 @@ from ..config import MIN_RELATIVE_MAGNITUDE, kernel
 from ..errors import InvalidPolygonError
 from ._assemble import build_internal, scan_input
 from .predicates import orient_xy
-from .simple import find_intersection_ordered
+from .simple import find_intersection_ordered, lex_order
 
 
 @dataclass(frozen=True)
@@ -206,7 +206,7 @@ def simplicity_fault(prep: Prepared):
     """Run the exact simplicity sweep; the two offending caller edges or None."""
     n = prep.n
     x, y = prep.x[:n], prep.y[:n]
-    a, b = kernel(find_intersection_ordered, n)(x, y, np.lexsort((y, x)))
+    a, b = kernel(find_intersection_ordered, n)(x, y, lex_order(x, y))
     if a < 0:
         return None
     # internal edge e joins internal vertices e, e+1: the caller's edge index
