@@ -258,42 +258,60 @@ def _hit_bound(ox, oy, dx, dy, dd, dl, kind, ax, ay, bx, by):
     return t
 
 
-@jit(nogil=True)
-def first_hit(x, y, box, stack, ox, oy, qx, qy, hx, hy, skip_a, skip_b):
-    """First hit, strictly beyond ``o``, of the ray from ``o`` in direction
-    ``h - q`` with the polygon's edges other than ``skip_a`` and ``skip_b``.
-    The exact predicates use the points as given; the rounded direction
-    ``d = h - q`` only steers the box tests.
-
-    Returns ``(kind, index, examined)`` as
-    :func:`convexrope.core.shooting.scan_ray`: kind 0 no hit, 2 the first
-    hit is vertex ``index``, 3 it is interior to edge ``(index, index + 1)``;
-    ``examined`` counts the edges looked at.  ``stack`` is scratch space of
-    at least ``2 log2(M) + 2`` entries.  A vertex is tested as the start of
-    its outgoing edge, so a vertex whose outgoing edge is skipped is never
-    reported; the shadow step skips the two edges at the contact, whose far
-    ends the ray cannot meet (its direction is strictly inside the exterior
-    wedge there).
-    """
+@jit
+def _leaf(x, y, k, M, ox, oy, qx, qy, hx, hy, dx, dy, dd, dl, skip_a, skip_b,
+          bk, best, bax, bay, bbx, bby, bound, examined):
+    """The edges of leaf ``k`` against the ray, exactly; returns the updated
+    search state ``(bk, best, bax, bay, bbx, bby, bound, examined)``: the
+    best hit's kind and index, its edge's ends, the rounded-up bound of its
+    ray parameter and the count of edges looked at."""
     n = x.shape[0] - 1
+    a0 = (k - M) * LEAF
+    a1 = min(a0 + LEAF, n)
+    for a in range(a0, a1):
+        if a == skip_a or a == skip_b:
+            continue
+        examined += 1
+        b = a + 1
+        ax = x[a]
+        ay = y[a]
+        bx = x[b]
+        by = y[b]
+        oa = cross_xy(qx, qy, hx, hy, ox, oy, ax, ay)
+        kind = 0
+        if oa == 0:
+            if dot_xy(ox, oy, ax, ay, qx, qy, hx, hy) > 0:
+                kind = 2
+        else:
+            ob = cross_xy(qx, qy, hx, hy, ox, oy, bx, by)
+            if oa != ob and ob != 0:
+                if orient_xy(ax, ay, bx, by, ox, oy) * cross_xy(
+                    ax, ay, bx, by, qx, qy, hx, hy
+                ) < 0:
+                    kind = 3
+        if kind != 0:
+            if bk == 0 or before(ox, oy, kind, ax, ay, bx, by, bk, bax, bay, bbx, bby):
+                bk = kind
+                best = a
+                bax = ax
+                bay = ay
+                bbx = bx
+                bby = by
+                bound = _hit_bound(ox, oy, dx, dy, dd, dl, kind, ax, ay, bx, by)
+    return bk, best, bax, bay, bbx, bby, bound, examined
+
+
+@jit
+def _walk(x, y, box, stack, top, ox, oy, qx, qy, hx, hy, dx, dy, dd, dl, skip_a, skip_b,
+          bk, best, bax, bay, bbx, bby, bound, examined):
+    """Search the subtree of node ``top`` front to back (nearest box first),
+    skipping every box the ray misses or enters beyond the bound; returns the
+    updated search state (as :func:`_leaf`)."""
     M = box.shape[0] // 2
-    dx = hx - qx
-    dy = hy - qy
-    best_kind = 0
-    best = -1
-    bax = 0.0
-    bay = 0.0
-    bbx = 0.0
-    bby = 0.0
-    bound = np.inf
-    dd = dx * dx + dy * dy
-    dl = abs(dx) + abs(dy)
-    examined = 0
-    sp = 0
-    stack[0] = 1
+    if _box_near(box, top, ox, oy, dx, dy, bound) == np.inf:
+        return bk, best, bax, bay, bbx, bby, bound, examined
+    stack[0] = top
     sp = 1
-    if _box_near(box, 1, ox, oy, dx, dy, bound) == np.inf:
-        sp = 0
     while sp > 0:
         sp -= 1
         k = stack[sp]
@@ -301,40 +319,9 @@ def first_hit(x, y, box, stack, ox, oy, qx, qy, hx, hy, skip_a, skip_b):
         if _box_near(box, k, ox, oy, dx, dy, bound) == np.inf:
             continue
         if k >= M:
-            a0 = (k - M) * LEAF
-            a1 = min(a0 + LEAF, n)
-            for a in range(a0, a1):
-                if a == skip_a or a == skip_b:
-                    continue
-                examined += 1
-                b = a + 1
-                ax = x[a]
-                ay = y[a]
-                bx = x[b]
-                by = y[b]
-                oa = cross_xy(qx, qy, hx, hy, ox, oy, ax, ay)
-                kind = 0
-                if oa == 0:
-                    if dot_xy(ox, oy, ax, ay, qx, qy, hx, hy) > 0:
-                        kind = 2
-                else:
-                    ob = cross_xy(qx, qy, hx, hy, ox, oy, bx, by)
-                    if oa != ob and ob != 0:
-                        if orient_xy(ax, ay, bx, by, ox, oy) * cross_xy(
-                            ax, ay, bx, by, qx, qy, hx, hy
-                        ) < 0:
-                            kind = 3
-                if kind != 0:
-                    if best_kind == 0 or before(
-                        ox, oy, kind, ax, ay, bx, by, best_kind, bax, bay, bbx, bby
-                    ):
-                        best_kind = kind
-                        best = a
-                        bax = ax
-                        bay = ay
-                        bbx = bx
-                        bby = by
-                        bound = _hit_bound(ox, oy, dx, dy, dd, dl, kind, ax, ay, bx, by)
+            bk, best, bax, bay, bbx, bby, bound, examined = _leaf(
+                x, y, k, M, ox, oy, qx, qy, hx, hy, dx, dy, dd, dl, skip_a, skip_b,
+                bk, best, bax, bay, bbx, bby, bound, examined)
             continue
         c = 2 * k
         lc = _box_near(box, c, ox, oy, dx, dy, bound)
@@ -354,9 +341,68 @@ def first_hit(x, y, box, stack, ox, oy, qx, qy, hx, hy, skip_a, skip_b):
             if rc != np.inf:
                 stack[sp] = c + 1
                 sp += 1
-    if best_kind == 2:
-        best = best % n
-    return best_kind, best, examined
+    return bk, best, bax, bay, bbx, bby, bound, examined
+
+
+@jit(nogil=True)
+def first_hit(x, y, box, stack, ox, oy, qx, qy, hx, hy, skip_a, skip_b, start=-1):
+    """First hit, strictly beyond ``o``, of the ray from ``o`` in direction
+    ``h - q`` with the polygon's edges other than ``skip_a`` and ``skip_b``.
+    The exact predicates use the points as given; the rounded direction
+    ``d = h - q`` only steers the box tests.
+
+    Returns ``(kind, index, examined)`` as
+    :func:`convexrope.core.shooting.scan_ray`: kind 0 no hit, 2 the first
+    hit is vertex ``index``, 3 it is interior to edge ``(index, index + 1)``;
+    ``examined`` counts the edges looked at.  ``stack`` is scratch space of
+    at least ``2 log2(M) + 2`` entries.  A vertex is tested as the start of
+    its outgoing edge, so a vertex whose outgoing edge is skipped is never
+    reported; the shadow step skips the two edges at the contact, whose far
+    ends the ray cannot meet (its direction is strictly inside the exterior
+    wedge there).
+
+    With ``start = -1`` the tree is walked from the root.  With the index
+    of an edge near where the hit is expected (the shadow step passes the
+    contact's outgoing edge), the search starts at that edge's leaf and
+    climbs: at every level it searches the sibling subtree only if the ray
+    enters its box before the best hit so far.  Every leaf is the start
+    leaf or in one sibling subtree, and a subtree is skipped only by the
+    same safe test, so the answer is the same; hits are distinct points of
+    the ray ordered exactly (:func:`~convexrope.core.shooting.before`), so
+    it does not depend on the order they are found in.  A near hit found
+    first prunes most siblings with one box test each: about one box test
+    per level, against three or four from the root.
+    """
+    M = box.shape[0] // 2
+    dx = hx - qx
+    dy = hy - qy
+    dd = dx * dx + dy * dy
+    dl = abs(dx) + abs(dy)
+    bk = 0
+    best = -1
+    bax = 0.0
+    bay = 0.0
+    bbx = 0.0
+    bby = 0.0
+    bound = np.inf
+    examined = 0
+    if start < 0:
+        bk, best, bax, bay, bbx, bby, bound, examined = _walk(
+            x, y, box, stack, 1, ox, oy, qx, qy, hx, hy, dx, dy, dd, dl, skip_a, skip_b,
+            bk, best, bax, bay, bbx, bby, bound, examined)
+    else:
+        k = M + start // LEAF
+        bk, best, bax, bay, bbx, bby, bound, examined = _leaf(
+            x, y, k, M, ox, oy, qx, qy, hx, hy, dx, dy, dd, dl, skip_a, skip_b,
+            bk, best, bax, bay, bbx, bby, bound, examined)
+        while k > 1:
+            bk, best, bax, bay, bbx, bby, bound, examined = _walk(
+                x, y, box, stack, k ^ 1, ox, oy, qx, qy, hx, hy, dx, dy, dd, dl,
+                skip_a, skip_b, bk, best, bax, bay, bbx, bby, bound, examined)
+            k >>= 1
+    if bk == 2:
+        best = best % (x.shape[0] - 1)
+    return bk, best, examined
 
 
 @jit
@@ -436,7 +482,8 @@ def shoot_all_fast(x, y, xq, yq, js, ss, s2s, local, stats, kind_c, idx_c, kind_
                     if box.shape[0] == 0:
                         box = build_tree(x, y)
                     w = ss[q] if sense == 0 else s2s[q]
-                    k, i, e = first_hit(x, y, box, stack, x[t], y[t], x[w], y[w], x[t], y[t], tp, t)
+                    k, i, e = first_hit(x, y, box, stack, x[t], y[t], x[w], y[w], x[t], y[t], tp, t,
+                                        t)
                     if sense == 1:
                         if k == 2:
                             i = (n - i) % n
