@@ -17,7 +17,9 @@ at every size where both run.
 
 Families: the comb of Fig. 10 (``bench_ropes.comb``, teeth n/4, facets n/2),
 the same with every tip hanging just above the arch (``overhang=True``) and
-with blunt tips of 5 vertices (teeth n/12),
+with blunt tips of 5 vertices (teeth n/12), with filleted U-shaped teeth of
+40 and 100 vertices (``bench_ropes.filleted_comb``, the arch re-walked under
+a long overwritten flank),
 coastline-like polygons (``bench_engine.coastline``: random midpoint
 displacement, star-shaped; once with n base vertices, once with n/8 base
 vertices densified x8).
@@ -53,6 +55,10 @@ FAMILIES = [
      lambda n: B.comb(max(2, n // 4), max(3, n - 2 * max(2, n // 4) - 5), overhang=True)),
     ("comb of Fig. 10, blunt tips of 5 vertices",
      lambda n: B.comb(max(2, n // 12), max(3, n // 2), tips=5)),
+    ("comb of Fig. 10, filleted U-shaped teeth of 40 vertices (teeth n/43)",
+     lambda n: B.filleted_comb(max(1, n // 43), max(3, 2 * (n // 43)), 40)),
+    ("comb of Fig. 10, filleted U-shaped teeth of 100 vertices (teeth n/103)",
+     lambda n: B.filleted_comb(max(1, n // 103), max(3, 2 * (n // 103)), 100)),
     ("coastline-like, n base vertices",
      lambda n: E.coastline(n, 0, np.random.default_rng(8))),
     ("coastline-like, n/8 base vertices densified x8",

@@ -237,6 +237,41 @@ def two_opt(n, rng):
     return pts[perm]
 
 
+def filleted_comb(teeth, facets, m):
+    """The comb of Fig. 10 with U-shaped teeth: each tooth is ``m`` vertices
+    on a half ellipse hanging from the bar (filleted teeth, as CAD draws
+    them), over a faceted arch of ``facets`` vertices; integer coordinates,
+    CCW.  The U's flank stays on the rope while its bottom wraps the arch,
+    so the arch is re-walked under a stack that was overwritten far above
+    the position it was popped at (``docs/algorithm.md``).
+    n = facets + (m + 1) teeth + 6.
+    """
+    u = (max(1, (facets * facets) // 400 + 1)) * 64
+    R = 1000 * u
+    pts = [(-1300 * u, -300 * u), (R, -300 * u)]
+    for i in range(facets):
+        phi = np.pi * i / (facets - 1)
+        if i == 0:
+            pts.append((R, 0))
+        elif i == facets - 1:
+            pts.append((-R, 0))
+        else:
+            pts.append((int(round(R * np.cos(phi))), int(round(R * np.sin(phi)))))
+    xs, xe = -1150 * u, 600 * u
+    pts.append((xs, 0))
+    root_y, tip_y = 1400 * u, 1060 * u
+    for k in range(teeth):
+        x0 = xs + (xe - xs) * k // teeth
+        x1 = xs + (xe - xs) * (k + 1) // teeth
+        pts.append((x0, root_y))
+        cx, ax, ay = (x0 + x1) / 2, (x1 - x0) / 2 * 0.9, root_y - tip_y
+        for t in range(m):
+            th = np.pi + np.pi * (t + 0.5) / m
+            pts.append((int(round(cx + ax * np.cos(th))), int(round(root_y + ay * np.sin(th)))))
+    pts += [(xe, root_y), (xe, 1600 * u), (-1300 * u, 1600 * u)]
+    return np.asarray(pts, dtype=np.float64)
+
+
 def comb(teeth, facets, overhang=False, W=10.0, H=10.0, b=1.0, c=1.0, a=1.0, h=5.0,
          gap=0.05, tips=1):
     """A C-shaped part like the paper's Fig. 10 (CCW, start at (0, 0)).

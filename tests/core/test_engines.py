@@ -29,7 +29,7 @@ from results import ropes_differences
 import convexrope
 from convexrope.core import raycast
 from convexrope.core.rope_fast import JUMP_MIN, rope_pass_fast
-from convexrope.core.rope_pass import N_STATS, STAT_PUSHES, rope_pass
+from convexrope.core.rope_pass import N_STATS, STAT_PATCHES, STAT_PUSHES, rope_pass
 from convexrope.core.validate import prepare
 from convexrope.testing import check_ropes
 
@@ -174,6 +174,8 @@ FAMILIES = {
     "fig10_comb_blunt_overhang": lambda n, R: G.c_comb(n // 12, n // 2, overhang=True, tips=5),
     "fig10_comb_blunter": lambda n, R: G.c_comb(n // 20, n // 2, tips=9),
     "arc_comb": lambda n, R: G.comb(n // 6, n // 2),
+    "filleted_comb": lambda n, R: G.filleted_comb(max(1, n // 50), max(3, n // 10), 40),
+    "filleted_comb_short": lambda n, R: G.filleted_comb(max(1, n // 16), max(3, n // 4), 11),
     "rect_comb": lambda n, R: G.rect_comb(n // 4),
     "coastline": lambda n, R: G.radial_coastline(R, n),
     "coastline_densified": lambda n, R: G.radial_coastline(R, n // 8, densify=3),
@@ -201,6 +203,22 @@ def test_fast_pass_jumps_on_combs(family):
     fast = pushes(pts, rope_pass_fast)
     assert fast < 2 * len(pts)
     assert pushes(pts, rope_pass) > 5 * fast
+
+
+def test_fast_pass_stays_linear_on_filleted_combs():
+    """U-shaped teeth of 40 vertices: the tooth's flank overwrites the
+    arc's ghost far above its base, and dozens of ghosts wait at once.  With
+    the earlier limits (16 kept ghosts, 8 dirty positions each) the pass made
+    7 steps per vertex at n = 34,406 and 19 at n = 137,606 (quadratic);
+    now about 4 at both."""
+    steps = []
+    for teeth in (800, 3200):
+        prep = prepare(G.filleted_comb(teeth, 2 * teeth, 40), validate=False)
+        st_ = np.zeros(N_STATS, np.int64)
+        rope_pass_fast(prep.x, prep.y, st_)
+        steps.append((st_[STAT_PUSHES] + st_[STAT_PATCHES]) / prep.n)
+    assert steps[1] < 5.0
+    assert steps[1] < 1.25 * steps[0]
 
 
 @pytest.mark.parametrize("family", sorted(FAMILIES))

@@ -563,6 +563,43 @@ def gear(teeth_per_side=3, body=14, tooth=2, depth=2):
     return out
 
 
+def filleted_comb(teeth, facets, m):
+    """The arc comb of :func:`comb` with filleted, U-shaped teeth: each tooth
+    is ``m`` vertices on a half ellipse hanging from the bar.  The flank of
+    a U stays on the rope while its bottom wraps the arc, so the arc's chain
+    is re-walked under a stack overwritten far above where it was popped
+    (the fast pass's pending ghosts with many dirty positions).
+
+    Vertex count: 6 + facets + (m + 1) * teeth.  CCW, integer coordinates."""
+    if teeth < 1 or facets < 2 or m < 1:
+        raise ValueError("need teeth >= 1, facets >= 2 and m >= 1")
+    u = max(1, (facets * facets) // 400 + 1) * 64
+    R = 1000 * u
+    pts = [(-1300 * u, -300 * u), (R, -300 * u)]
+    for i in range(facets):
+        phi = math.pi * i / (facets - 1)
+        if i == 0:
+            pts.append((R, 0))
+        elif i == facets - 1:
+            pts.append((-R, 0))
+        else:
+            pts.append((int(round(R * math.cos(phi))), int(round(R * math.sin(phi)))))
+    xs, xe = -1150 * u, 600 * u
+    pts.append((xs, 0))
+    root_y, tip_y = 1400 * u, 1060 * u
+    for k in range(teeth):
+        x0 = xs + (xe - xs) * k // teeth
+        x1 = xs + (xe - xs) * (k + 1) // teeth
+        pts.append((x0, root_y))
+        cx, ax, ay = (x0 + x1) / 2, (x1 - x0) / 2 * 0.9, root_y - tip_y
+        for t in range(m):
+            th = math.pi + math.pi * (t + 0.5) / m
+            pts.append((int(round(cx + ax * math.cos(th))),
+                        int(round(root_y + ay * math.sin(th)))))
+    pts += [(xe, root_y), (xe, 1600 * u), (-1300 * u, 1600 * u)]
+    return pts
+
+
 def rect_comb(teeth, w=2, gap=2, h=6, base=2):
     """A bar [0, L] x [0, base] with ``teeth`` rectangular teeth of width w
     and gaps ``gap`` rising to y = base + h.  CCW."""

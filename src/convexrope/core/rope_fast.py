@@ -28,8 +28,8 @@ left or goes straight at every vertex, by less than pi in total.
   (``PENDING`` of them): case A resumes it once the top is back at its base
   and the vertices linked there since are unlinked again (blunt comb tips).
   A pending ghost is dropped when an entry it relies on changes for good; a
-  position overwritten by a newer ghost's first entry only marks it until
-  the same vertex is written back there (``DIRTY`` marks at most).
+  position overwritten above its first entry only marks it until the same
+  vertex is written back there (any number of marks, each found in O(1)).
 
 Whatever cannot be certified is walked one step at a time as the paper
 does, so the result is the paper pass's result on every polygon; only the
@@ -225,55 +225,133 @@ def _gallop(x, y, hul, conv, nb, base, top, i):
     return lo, tests
 
 
-#: how many replaced ghosts are kept for a later re-walk
-PENDING = 16
-# columns of the pending-ghost records
-_OK, _PB, _PT, _PLOST, _PLV, _PLA, _PLC, _PLN, _PDN = range(9)
-#: overwritten positions a pending ghost may wait for (position, vertex pairs
-#: from column _PDN + 1 on)
-DIRTY = 8
-_COLS = _PDN + 1 + 2 * DIRTY
+#: how many replaced ghosts are kept for a later re-walk (at most 63: the
+#: free mark-index slots are found with a 64-bit mask).  Combs with filleted
+#: (U-shaped) teeth nest ghosts about as deep as a tooth's flank is long:
+#: with 16 the pass was quadratic on teeth of 40 vertices, with 62 it stays
+#: flat up to teeth of 100 (``benchmarks/bench_rope_pass.py``).
+PENDING = 62
+# columns of the pending-ghost records: kept (1) or dropped (0), base, top,
+# whether the entry at base + 1 was overwritten and that entry (vertex,
+# winding, run start, case-B count), how many positions are dirty, and the
+# record's slot in the mark index and its unique id
+_OK, _PB, _PT, _PLOST, _PLV, _PLA, _PLC, _PLN, _PDN, _PSLOT, _PUID = range(11)
+_COLS = 11
+# columns of the mark pool: position, the ghost's vertex there, record id,
+# whether the mark is still open
+_MP, _MV, _MID, _MOPEN = range(4)
 
 
 @jit
-def _pending_write(pg, npd, p, u, hul, ang, conv, nb):
+def _pending_write(pg, npd, p, u, hul, ang, conv, nb, mk, pool, npool):
     """Vertex ``u`` is about to be written at stack position ``p``: keep
     every pending ghost's record true (module docstring of ``rope_fast``).
 
     A pending ghost stays usable while the positions below its base keep
-    their entries, its own entries above ``pb + 1`` stay untouched and the
+    their entries, its own entries above ``pb + 1`` are in place and the
     entry at ``pb + 1`` is kept in its record.  An overwritten position
-    only makes it *dirty* (unusable) until its vertex is written back there
-    (the entry is then the same: it depends on the entries below only);
-    newer ghosts' first positions are overwritten so, and written back when
-    they are re-walked.  More than ``DIRTY`` such positions drop it."""
+    makes it *dirty* (unusable) until its vertex is written back there (the
+    entry is then the same: it depends on the entries below only).  The
+    marks are kept in a pool, found in O(1) from ``mk[slot, p]`` (an index
+    into the pool, valid only if the pool entry names the same position and
+    record: ``mk`` is never initialised), so any number of positions can be
+    dirty at once and every write costs O(PENDING) (amortised: a full pool
+    is compacted in place, :func:`_compact_marks`; the pool is never
+    reallocated, which keeps numba's code for the pass's loop as fast as
+    without it).  Returns the pool's new length."""
     for d in range(npd):
-        if pg[d, _OK] == 0:
-            continue
-        k = 0
-        dn = pg[d, _PDN]
-        while k < dn and pg[d, _PDN + 1 + 2 * k] != p:
-            k += 1
-        if k < dn:
-            if u == pg[d, _PDN + 2 + 2 * k]:  # written back: drop the mark
-                last = _PDN + 1 + 2 * (dn - 1)
-                pg[d, _PDN + 1 + 2 * k] = pg[d, last]
-                pg[d, _PDN + 2 + 2 * k] = pg[d, last + 1]
-                pg[d, _PDN] = dn - 1
-        elif p == pg[d, _PB] + 1:
+        if pg[d, _OK] == 0 or p > pg[d, _PT]:
+            continue  # marks are only made at positions up to the ghost's top
+        if p == pg[d, _PB] + 1:
             if pg[d, _PLOST] == 0:
                 pg[d, _PLOST] = 1
                 pg[d, _PLV] = hul[p]
                 pg[d, _PLA] = ang[p]
                 pg[d, _PLC] = conv[p]
                 pg[d, _PLN] = nb[p]
-        elif p <= pg[d, _PT] and u != hul[p]:
-            if dn < DIRTY:
-                pg[d, _PDN + 1 + 2 * dn] = p
-                pg[d, _PDN + 2 + 2 * dn] = hul[p]
-                pg[d, _PDN] = dn + 1
-            else:
-                pg[d, _OK] = 0
+            continue
+        sl = pg[d, _PSLOT]
+        uid = pg[d, _PUID]
+        m = mk[sl, p]
+        mine = 0 <= m < npool and pool[m, _MP] == p and pool[m, _MID] == uid
+        if mine and pool[m, _MOPEN] != 0:
+            if u == pool[m, _MV]:  # written back: close the mark
+                pool[m, _MOPEN] = 0
+                pg[d, _PDN] -= 1
+        elif u != hul[p]:
+            if not mine:
+                if npool == pool.shape[0]:
+                    npool = _compact_marks(pg, npd, mk, pool, npool)
+                    if 2 * npool > pool.shape[0]:
+                        # still more than half full: drop this ghost, its
+                        # chain is then walked one step at a time
+                        pg[d, _OK] = 0
+                        continue
+                m = npool
+                npool += 1
+                mk[sl, p] = m
+                pool[m, _MP] = p
+                pool[m, _MID] = uid
+            # a closed mark of this ghost at p is opened again in place, so
+            # a ghost has at most one pool entry per position
+            pool[m, _MV] = hul[p]
+            pool[m, _MOPEN] = 1
+            pg[d, _PDN] += 1
+    return npool
+
+
+@jit
+def _compact_marks(pg, npd, mk, pool, npool):
+    """Keep only the open marks of kept ghosts (the others can never be read
+    again: their record was dropped, or they were closed), moved to the
+    front of the pool in place, and point ``mk`` at their new places.
+    Returns how many were kept.  The caller drops a ghost instead of marking
+    it while the pool stays more than half full, so each compaction frees at
+    least half the pool and its cost is amortised over the marks made
+    since the last one."""
+    k = 0
+    for m in range(npool):
+        if pool[m, _MOPEN] != 0:
+            d = _kept(pg, npd, pool[m, _MID])
+            if d:
+                for c in range(4):
+                    pool[k, c] = pool[m, c]
+                mk[pg[d - 1, _PSLOT], pool[k, _MP]] = k
+                k += 1
+    return k
+
+
+@jit
+def _kept(pg, npd, uid):
+    """1 + the row of the kept ghost with id ``uid``, or 0."""
+    for d in range(npd):
+        if pg[d, _OK] != 0 and pg[d, _PUID] == uid:
+            return d + 1
+    return 0
+
+
+@jit
+def _grow_marks(mk, cap):
+    """The mark index widened to ``cap`` positions (its entries need no
+    initialisation, see :func:`_pending_write`)."""
+    out = np.empty((mk.shape[0], cap), np.int32)
+    for r in range(mk.shape[0]):
+        for c in range(mk.shape[1]):
+            out[r, c] = mk[r, c]
+    return out
+
+
+@jit
+def _free_slot(pg, npd):
+    """A mark-index slot no kept record uses."""
+    used = 0
+    for d in range(npd):
+        if pg[d, _OK] != 0:
+            used |= 1 << pg[d, _PSLOT]
+    sl = 0
+    while used & (1 << sl):
+        sl += 1
+    return sl
 
 
 @jit
@@ -381,11 +459,17 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
     # its base and the entries linked to that vertex since are unlinked.
     pg = np.zeros((PENDING, _COLS), np.int64)
     npd = 0
+    nuid = 0
+    # dirty positions of pending ghosts (see _pending_write)
+    mk = np.empty((PENDING, cap), np.int32)
+    pool = np.empty((4 * n + 64, 4), np.int64)  # the marks (see _pending_write)
+    npool = 0
 
     for i in range(2, n + 1):
         if sp + 3 >= cap:
             hul, ang, conv, nb = _grow(hul, ang, conv, nb)
             cap = hul.shape[0]
+            mk = _grow_marks(mk, cap)
         ix = x[i]
         iy = y[i]
         s_old = sp
@@ -442,6 +526,9 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
                 pg[npd, _PLC] = lc
                 pg[npd, _PLN] = ln
                 pg[npd, _PDN] = 0
+                pg[npd, _PSLOT] = _free_slot(pg, npd)
+                nuid += 1
+                pg[npd, _PUID] = nuid
                 npd += 1
             gon = True
             gb = sp
@@ -479,7 +566,8 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
                     if v == (lv if lost else hul[gb + 1]):
                         if lost:
                             if npd > 0:
-                                _pending_write(pg, npd, gb + 1, lv, hul, ang, conv, nb)
+                                npool = _pending_write(pg, npd, gb + 1, lv, hul, ang, conv, nb,
+                                                                 mk, pool, npool)
                             hul[gb + 1] = lv
                             ang[gb + 1] = la
                             conv[gb + 1] = lc
@@ -545,10 +633,11 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
                 if sp + 3 >= cap:
                     hul, ang, conv, nb = _grow(hul, ang, conv, nb)
                     cap = hul.shape[0]
+                    mk = _grow_marks(mk, cap)
             # Push u at p = sp + 1 (the ghost bookkeeping first).
             p = sp + 1
             if npd > 0:
-                _pending_write(pg, npd, p, u, hul, ang, conv, nb)
+                npool = _pending_write(pg, npd, p, u, hul, ang, conv, nb, mk, pool, npool)
             if gon:
                 if p == gb + 1:
                     if u == (lv if lost else hul[p]):  # never for u = i
