@@ -18,7 +18,8 @@ Families: random star and dense wiggly (``bench_ropes.py``); a fractal
 coastline-like polygon (random midpoint displacement of the radius over the
 angle, star-shaped about the origin so simple by construction, then
 densified x1..x16 by inserting edge midpoints: collinear runs); the comb of
-Fig. 10 (``bench_ropes.comb``, teeth n/4, facets n/2).
+Fig. 10 (``bench_ropes.comb``, teeth n/4, facets n/2), and the same with
+filleted U-shaped teeth of 40 vertices (``bench_ropes.filleted_comb``).
 """
 
 from __future__ import annotations
@@ -197,6 +198,9 @@ def main(argv=None):
          lambda n: coastline(n, 0, np.random.default_rng(8)),
          [2**14, 2**17] if args.quick else [2**14, 2**17, 2**20], 10**6),
         ("comb of Fig. 10", comb,
+         [3_000, 10_000] if args.quick else [10_000, 100_000, 1_000_000], 10_000),
+        ("comb of Fig. 10 with filleted U-shaped teeth of 40 vertices",
+         lambda n: B.filleted_comb(max(1, n // 43), max(3, 2 * (n // 43)), 40),
          [3_000, 10_000] if args.quick else [10_000, 100_000, 1_000_000], 10_000),
     ]
     lines = ["# convexrope engine benchmark", "",

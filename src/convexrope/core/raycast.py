@@ -10,9 +10,11 @@ without walking the chain:
 * :func:`build_tree` bounds runs of :data:`LEAF` consecutive edges by boxes
   and pairs them bottom-up into a complete binary tree (an implicit heap;
   O(n) time, no sorting: consecutive edges of a polygon are near each other).
-* :func:`first_hit` walks the tree front to back along the ray.  A node is
-  skipped when its box lies wholly on one side of the ray's line, wholly
-  behind the origin, or wholly beyond the best hit found so far.  Those three
+* :func:`first_hit` walks the tree front to back along the ray, from the
+  root or (the shadow step) from the leaf of the contact's edge upwards,
+  searching each sibling subtree on the way.  A node is skipped when its
+  box lies wholly on one side of the ray's line, wholly behind the origin,
+  or wholly beyond the best hit found so far.  Those three
   tests are floating-point, but only ever *keep* too much: each compares a
   computed value with a margin far larger than its rounding error (a relative
   ``2**-40`` of the operands' magnitudes), so an edge the ray meets is never

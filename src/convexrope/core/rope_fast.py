@@ -29,7 +29,8 @@ left or goes straight at every vertex, by less than pi in total.
   and the vertices linked there since are unlinked again (blunt comb tips).
   A pending ghost is dropped when an entry it relies on changes for good; a
   position overwritten above its first entry only marks it until the same
-  vertex is written back there (any number of marks, each found in O(1)).
+  vertex is written back there (``DIRTY`` marks in its record, more in a
+  pool found in O(1), while less than half of it is dirty).
 
 Whatever cannot be certified is walked one step at a time as the paper
 does, so the result is the paper pass's result on every polygon; only the
@@ -226,17 +227,23 @@ def _gallop(x, y, hul, conv, nb, base, top, i):
 
 
 #: how many replaced ghosts are kept for a later re-walk (at most 63: the
-#: free mark-index slots are found with a 64-bit mask).  Combs with filleted
-#: (U-shaped) teeth nest ghosts about as deep as a tooth's flank is long:
-#: with 16 the pass was quadratic on teeth of 40 vertices, with 62 it stays
-#: flat up to teeth of 100 (``benchmarks/bench_rope_pass.py``).
-PENDING = 62
+#: free mark-index slots are found with a 64-bit mask).  More is not better:
+#: every write checks every kept ghost, and with 62 the pass took 1.1-1.4x
+#: the time on coastline-like polygons and Fig. 10 combs (paired runs) for
+#: flat step counts on filleted teeth of 100 vertices.
+PENDING = 16
+#: dirty positions kept in a pending ghost's own record (found by a scan);
+#: more go to the mark pool (found in O(1)), and a ghost with more than
+#: this many is dropped once over half of it is dirty
+DIRTY = 8
 # columns of the pending-ghost records: kept (1) or dropped (0), base, top,
 # whether the entry at base + 1 was overwritten and that entry (vertex,
-# winding, run start, case-B count), how many positions are dirty, and the
-# record's slot in the mark index and its unique id
-_OK, _PB, _PT, _PLOST, _PLV, _PLA, _PLC, _PLN, _PDN, _PSLOT, _PUID = range(11)
-_COLS = 11
+# winding, run start, case-B count), how many dirty positions are recorded
+# in the row and in the pool, the record's slot in the mark index and its
+# unique id; then DIRTY (position, vertex) pairs
+_OK, _PB, _PT, _PLOST, _PLV, _PLA, _PLC, _PLN, _PDN, _PDP, _PSLOT, _PUID = range(12)
+_PM0 = 12
+_COLS = _PM0 + 2 * DIRTY
 # columns of the mark pool: position, the ghost's vertex there, record id,
 # whether the mark is still open
 _MP, _MV, _MID, _MOPEN = range(4)
@@ -252,13 +259,17 @@ def _pending_write(pg, npd, p, u, hul, ang, conv, nb, mk, pool, npool):
     entry at ``pb + 1`` is kept in its record.  An overwritten position
     makes it *dirty* (unusable) until its vertex is written back there (the
     entry is then the same: it depends on the entries below only).  The
-    marks are kept in a pool, found in O(1) from ``mk[slot, p]`` (an index
-    into the pool, valid only if the pool entry names the same position and
-    record: ``mk`` is never initialised), so any number of positions can be
-    dirty at once and every write costs O(PENDING) (amortised: a full pool
-    is compacted in place, :func:`_compact_marks`; the pool is never
+    first ``DIRTY`` marks are kept in the record itself (a scan); more go to
+    a pool, found in O(1) from ``mk[slot, p]`` (an index into the pool,
+    believed only if the pool entry names the same position and record:
+    ``mk`` is never initialised), so a long ghost may wait for any number of
+    positions; a ghost with ``DIRTY`` marks or more is dropped once over half
+    of it is dirty.  Every write costs O(PENDING DIRTY) (amortised: a full
+    pool is compacted in place, :func:`_compact_marks`; the pool is never
     reallocated, which keeps numba's code for the pass's loop as fast as
     without it).  Returns the pool's new length."""
+    same = u == hul[p]  # then no mark opens or closes (an open mark's
+    # vertex is not the one in place)
     for d in range(npd):
         if pg[d, _OK] == 0 or p > pg[d, _PT]:
             continue  # marks are only made at positions up to the ghost's top
@@ -270,33 +281,61 @@ def _pending_write(pg, npd, p, u, hul, ang, conv, nb, mk, pool, npool):
                 pg[d, _PLC] = conv[p]
                 pg[d, _PLN] = nb[p]
             continue
+        if same:
+            continue
+        di = pg[d, _PDN]
+        dp = pg[d, _PDP]
+        # an open mark at p in the record?
+        k = 0
+        while k < di and pg[d, _PM0 + 2 * k] != p:
+            k += 1
+        if k < di:
+            if u == pg[d, _PM0 + 2 * k + 1]:  # written back: drop the mark
+                last = _PM0 + 2 * (di - 1)
+                pg[d, _PM0 + 2 * k] = pg[d, last]
+                pg[d, _PM0 + 2 * k + 1] = pg[d, last + 1]
+                pg[d, _PDN] = di - 1
+            continue
+        # in the pool?
         sl = pg[d, _PSLOT]
         uid = pg[d, _PUID]
-        m = mk[sl, p]
-        mine = 0 <= m < npool and pool[m, _MP] == p and pool[m, _MID] == uid
-        if mine and pool[m, _MOPEN] != 0:
-            if u == pool[m, _MV]:  # written back: close the mark
-                pool[m, _MOPEN] = 0
-                pg[d, _PDN] -= 1
-        elif u != hul[p]:
-            if not mine:
-                if npool == pool.shape[0]:
-                    npool = _compact_marks(pg, npd, mk, pool, npool)
-                    if 2 * npool > pool.shape[0]:
-                        # still more than half full: drop this ghost, its
-                        # chain is then walked one step at a time
-                        pg[d, _OK] = 0
-                        continue
-                m = npool
-                npool += 1
-                mk[sl, p] = m
-                pool[m, _MP] = p
-                pool[m, _MID] = uid
-            # a closed mark of this ghost at p is opened again in place, so
-            # a ghost has at most one pool entry per position
-            pool[m, _MV] = hul[p]
-            pool[m, _MOPEN] = 1
-            pg[d, _PDN] += 1
+        mine = False
+        m = -1
+        if dp > 0:
+            m = mk[sl, p]
+            mine = 0 <= m < npool and pool[m, _MP] == p and pool[m, _MID] == uid
+            if mine and pool[m, _MOPEN] != 0:
+                if u == pool[m, _MV]:  # written back: close the mark
+                    pool[m, _MOPEN] = 0
+                    pg[d, _PDP] = dp - 1
+                continue
+        # a new dirty position
+        if di + dp >= DIRTY and 2 * (di + dp + 1) > pg[d, _PT] - pg[d, _PB]:
+            pg[d, _OK] = 0  # dirty over half its length: not worth waiting for
+            continue
+        if di < DIRTY:
+            pg[d, _PM0 + 2 * di] = p
+            pg[d, _PM0 + 2 * di + 1] = hul[p]
+            pg[d, _PDN] = di + 1
+            continue
+        if not mine:
+            if npool == pool.shape[0]:
+                npool = _compact_marks(pg, npd, mk, pool, npool)
+                if 2 * npool > pool.shape[0]:
+                    # still more than half full: drop this ghost, its
+                    # chain is then walked one step at a time
+                    pg[d, _OK] = 0
+                    continue
+            m = npool
+            npool += 1
+            mk[sl, p] = m
+            pool[m, _MP] = p
+            pool[m, _MID] = uid
+        # a closed mark of this ghost at p is opened again in place, so
+        # a ghost has at most one pool entry per position
+        pool[m, _MV] = hul[p]
+        pool[m, _MOPEN] = 1
+        pg[d, _PDP] = dp + 1
     return npool
 
 
@@ -462,7 +501,7 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
     nuid = 0
     # dirty positions of pending ghosts (see _pending_write)
     mk = np.empty((PENDING, cap), np.int32)
-    pool = np.empty((4 * n + 64, 4), np.int64)  # the marks (see _pending_write)
+    pool = np.empty((n // 2 + 64, 4), np.int64)  # the marks (see _pending_write)
     npool = 0
 
     for i in range(2, n + 1):
@@ -513,7 +552,13 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
                 npd -= 1
             if gon and gt - gb >= jump_min:
                 if npd == PENDING:
-                    for r in range(PENDING - 1):  # drop the oldest
+                    # drop a dropped record if there is one, else the oldest
+                    w = 0
+                    for r in range(PENDING):
+                        if pg[r, _OK] == 0:
+                            w = r
+                            break
+                    for r in range(w, PENDING - 1):
                         for c in range(_COLS):
                             pg[r, c] = pg[r + 1, c]
                     npd -= 1
@@ -526,6 +571,7 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
                 pg[npd, _PLC] = lc
                 pg[npd, _PLN] = ln
                 pg[npd, _PDN] = 0
+                pg[npd, _PDP] = 0
                 pg[npd, _PSLOT] = _free_slot(pg, npd)
                 nuid += 1
                 pg[npd, _PUID] = nuid
@@ -547,6 +593,7 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
                     d = npd - 1
                     while d >= 0 and pg[d, _PB] <= sp:
                         if (pg[d, _OK] != 0 and pg[d, _PB] == sp and pg[d, _PDN] == 0
+                                and pg[d, _PDP] == 0
                                 and v == (pg[d, _PLV] if pg[d, _PLOST] != 0 else hul[sp + 1])):
                             break
                         d -= 1
