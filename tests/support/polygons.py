@@ -469,6 +469,24 @@ def paper_random(rng):
 # the comb of Fig. 10
 # --------------------------------------------------------------------------
 
+def _arc_base(facets, u):
+    """The base block of :func:`comb` and :func:`filleted_comb` (unit ``u``):
+    its bottom corners, the faceted upper half circle of radius 1000 u from
+    (R, 0) to (-R, 0), and the foot of the comb's spine."""
+    R = 1000 * u
+    pts = [(-1300 * u, -300 * u), (R, -300 * u)]
+    for i in range(facets):
+        phi = math.pi * i / (facets - 1)
+        if i == 0:
+            pts.append((R, 0))
+        elif i == facets - 1:
+            pts.append((-R, 0))
+        else:
+            pts.append((int(round(R * math.cos(phi))), int(round(R * math.sin(phi)))))
+    pts.append((-1150 * u, 0))
+    return pts
+
+
 def comb(teeth, facets):
     """Deterministic pathological polygon: a comb of `teeth` triangular teeth
     hanging over a faceted convex circular arc of `facets` vertices.
@@ -491,18 +509,8 @@ def comb(teeth, facets):
     if teeth < 1 or facets < 2:
         raise ValueError("need teeth >= 1 and facets >= 2")
     u = max(1, (facets * facets) // 400 + 1)
-    R = 1000 * u
-    pts = [(-1300 * u, -300 * u), (R, -300 * u)]
-    for i in range(facets):
-        phi = math.pi * i / (facets - 1)
-        if i == 0:
-            pts.append((R, 0))
-        elif i == facets - 1:
-            pts.append((-R, 0))
-        else:
-            pts.append((int(round(R * math.cos(phi))), int(round(R * math.sin(phi)))))
+    pts = _arc_base(facets, u)
     xs, xe = -1150 * u, 600 * u
-    pts.append((xs, 0))
     root_y, tip_y = 1400 * u, 1060 * u
     for k in range(teeth):
         x0 = xs + (xe - xs) * k // teeth
@@ -574,18 +582,8 @@ def filleted_comb(teeth, facets, m):
     if teeth < 1 or facets < 2 or m < 1:
         raise ValueError("need teeth >= 1, facets >= 2 and m >= 1")
     u = max(1, (facets * facets) // 400 + 1) * 64
-    R = 1000 * u
-    pts = [(-1300 * u, -300 * u), (R, -300 * u)]
-    for i in range(facets):
-        phi = math.pi * i / (facets - 1)
-        if i == 0:
-            pts.append((R, 0))
-        elif i == facets - 1:
-            pts.append((-R, 0))
-        else:
-            pts.append((int(round(R * math.cos(phi))), int(round(R * math.sin(phi)))))
+    pts = _arc_base(facets, u)
     xs, xe = -1150 * u, 600 * u
-    pts.append((xs, 0))
     root_y, tip_y = 1400 * u, 1060 * u
     for k in range(teeth):
         x0 = xs + (xe - xs) * k // teeth
