@@ -35,9 +35,9 @@ from __future__ import annotations
 import numpy as np
 
 from ..config import jit
-from .predicates import cross_xy, dot_xy, orient_xy
+from .predicates import cross_xy
 from .rope_pass import STAT_POCKET
-from .shooting import before, in_open_arc, scan_ray
+from .shooting import before, edge_hit, in_open_arc, scan_ray
 
 #: Edges per leaf of the box tree.
 LEAF = 4
@@ -280,17 +280,9 @@ def _leaf(x, y, k, M, ox, oy, qx, qy, hx, hy, dx, dy, dd, dl, skip_a, skip_b,
         bx = x[b]
         by = y[b]
         oa = cross_xy(qx, qy, hx, hy, ox, oy, ax, ay)
-        kind = 0
-        if oa == 0:
-            if dot_xy(ox, oy, ax, ay, qx, qy, hx, hy) > 0:
-                kind = 2
-        else:
-            ob = cross_xy(qx, qy, hx, hy, ox, oy, bx, by)
-            if oa != ob and ob != 0:
-                if orient_xy(ax, ay, bx, by, ox, oy) * cross_xy(
-                    ax, ay, bx, by, qx, qy, hx, hy
-                ) < 0:
-                    kind = 3
+        # ob is not needed when a is on the line (edge_hit decides on a alone)
+        ob = 0 if oa == 0 else cross_xy(qx, qy, hx, hy, ox, oy, bx, by)
+        kind = edge_hit(ox, oy, qx, qy, hx, hy, ax, ay, bx, by, oa, ob)
         if kind != 0:
             if bk == 0 or before(ox, oy, kind, ax, ay, bx, by, bk, bax, bay, bbx, bby):
                 bk = kind

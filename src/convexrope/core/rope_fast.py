@@ -45,6 +45,26 @@ from __future__ import annotations
 import numpy as np
 
 from ..config import jit
+from ._pending import (
+    _COLS,
+    _OK,
+    _PB,
+    _PDN,
+    _PDP,
+    _PLA,
+    _PLC,
+    _PLN,
+    _PLOST,
+    _PLV,
+    _PSLOT,
+    _PT,
+    _PUID,
+    PENDING,
+    free_slot,
+    grow_marks,
+    pending_unlink,
+    pending_write,
+)
 from .predicates import cross_xy, dot_xy, orient_xy
 from .rope_pass import STAT_PATCHES, STAT_PUSHES, STAT_TESTS, STAT_TURNS, _add_turn, _turn
 from .rope_pass import _line_meets_segment as _xs
@@ -226,186 +246,6 @@ def _gallop(x, y, hul, conv, nb, base, top, i):
     return lo, tests
 
 
-#: how many replaced ghosts are kept for a later re-walk (at most 63: the
-#: free mark-index slots are found with a 64-bit mask).  More is not better:
-#: every write checks every kept ghost, and with 62 the pass took 1.1-1.4x
-#: the time on coastline-like polygons and Fig. 10 combs (paired runs) for
-#: flat step counts on filleted teeth of 100 vertices.
-PENDING = 16
-#: dirty positions kept in a pending ghost's own record (found by a scan);
-#: more go to the mark pool (found in O(1)), and a ghost with more than
-#: this many is dropped once over half of it is dirty
-DIRTY = 8
-# columns of the pending-ghost records: kept (1) or dropped (0), base, top,
-# whether the entry at base + 1 was overwritten and that entry (vertex,
-# winding, run start, case-B count), how many dirty positions are recorded
-# in the row and in the pool, the record's slot in the mark index and its
-# unique id; then DIRTY (position, vertex) pairs
-_OK, _PB, _PT, _PLOST, _PLV, _PLA, _PLC, _PLN, _PDN, _PDP, _PSLOT, _PUID = range(12)
-_PM0 = 12
-_COLS = _PM0 + 2 * DIRTY
-# columns of the mark pool: position, the ghost's vertex there, record id,
-# whether the mark is still open
-_MP, _MV, _MID, _MOPEN = range(4)
-
-
-@jit
-def _pending_write(pg, npd, p, u, hul, ang, conv, nb, mk, pool, npool):
-    """Vertex ``u`` is about to be written at stack position ``p``: keep
-    every pending ghost's record true (module docstring of ``rope_fast``).
-
-    A pending ghost stays usable while the positions below its base keep
-    their entries, its own entries above ``pb + 1`` are in place and the
-    entry at ``pb + 1`` is kept in its record.  An overwritten position
-    makes it *dirty* (unusable) until its vertex is written back there (the
-    entry is then the same: it depends on the entries below only).  The
-    first ``DIRTY`` marks are kept in the record itself (a scan); more go to
-    a pool, found in O(1) from ``mk[slot, p]`` (an index into the pool,
-    believed only if the pool entry names the same position and record:
-    ``mk`` is never initialised), so a long ghost may wait for any number of
-    positions; a ghost with ``DIRTY`` marks or more is dropped once over half
-    of it is dirty.  Every write costs O(PENDING DIRTY) (amortised: a full
-    pool is compacted in place, :func:`_compact_marks`; the pool is never
-    reallocated, which keeps numba's code for the pass's loop as fast as
-    without it).  Returns the pool's new length."""
-    same = u == hul[p]  # then no mark opens or closes (an open mark's
-    # vertex is not the one in place)
-    for d in range(npd):
-        if pg[d, _OK] == 0 or p > pg[d, _PT]:
-            continue  # marks are only made at positions up to the ghost's top
-        if p == pg[d, _PB] + 1:
-            if pg[d, _PLOST] == 0:
-                pg[d, _PLOST] = 1
-                pg[d, _PLV] = hul[p]
-                pg[d, _PLA] = ang[p]
-                pg[d, _PLC] = conv[p]
-                pg[d, _PLN] = nb[p]
-            continue
-        if same:
-            continue
-        di = pg[d, _PDN]
-        dp = pg[d, _PDP]
-        # an open mark at p in the record?
-        k = 0
-        while k < di and pg[d, _PM0 + 2 * k] != p:
-            k += 1
-        if k < di:
-            if u == pg[d, _PM0 + 2 * k + 1]:  # written back: drop the mark
-                last = _PM0 + 2 * (di - 1)
-                pg[d, _PM0 + 2 * k] = pg[d, last]
-                pg[d, _PM0 + 2 * k + 1] = pg[d, last + 1]
-                pg[d, _PDN] = di - 1
-            continue
-        # in the pool?
-        sl = pg[d, _PSLOT]
-        uid = pg[d, _PUID]
-        mine = False
-        m = -1
-        if dp > 0:
-            m = mk[sl, p]
-            mine = 0 <= m < npool and pool[m, _MP] == p and pool[m, _MID] == uid
-            if mine and pool[m, _MOPEN] != 0:
-                if u == pool[m, _MV]:  # written back: close the mark
-                    pool[m, _MOPEN] = 0
-                    pg[d, _PDP] = dp - 1
-                continue
-        # a new dirty position
-        if di + dp >= DIRTY and 2 * (di + dp + 1) > pg[d, _PT] - pg[d, _PB]:
-            pg[d, _OK] = 0  # dirty over half its length: not worth waiting for
-            continue
-        if di < DIRTY:
-            pg[d, _PM0 + 2 * di] = p
-            pg[d, _PM0 + 2 * di + 1] = hul[p]
-            pg[d, _PDN] = di + 1
-            continue
-        if not mine:
-            if npool == pool.shape[0]:
-                npool = _compact_marks(pg, npd, mk, pool, npool)
-                if 2 * npool > pool.shape[0]:
-                    # still more than half full: drop this ghost, its
-                    # chain is then walked one step at a time
-                    pg[d, _OK] = 0
-                    continue
-            m = npool
-            npool += 1
-            mk[sl, p] = m
-            pool[m, _MP] = p
-            pool[m, _MID] = uid
-        # a closed mark of this ghost at p is opened again in place, so
-        # a ghost has at most one pool entry per position
-        pool[m, _MV] = hul[p]
-        pool[m, _MOPEN] = 1
-        pg[d, _PDP] = dp + 1
-    return npool
-
-
-@jit
-def _compact_marks(pg, npd, mk, pool, npool):
-    """Keep only the open marks of kept ghosts (the others can never be read
-    again: their record was dropped, or they were closed), moved to the
-    front of the pool in place, and point ``mk`` at their new places.
-    Returns how many were kept.  The caller drops a ghost instead of marking
-    it while the pool stays more than half full, so each compaction frees at
-    least half the pool and its cost is amortised over the marks made
-    since the last one."""
-    k = 0
-    for m in range(npool):
-        if pool[m, _MOPEN] != 0:
-            d = _kept(pg, npd, pool[m, _MID])
-            if d:
-                for c in range(4):
-                    pool[k, c] = pool[m, c]
-                mk[pg[d - 1, _PSLOT], pool[k, _MP]] = k
-                k += 1
-    return k
-
-
-@jit
-def _kept(pg, npd, uid):
-    """1 + the row of the kept ghost with id ``uid``, or 0."""
-    for d in range(npd):
-        if pg[d, _OK] != 0 and pg[d, _PUID] == uid:
-            return d + 1
-    return 0
-
-
-@jit
-def _grow_marks(mk, cap):
-    """The mark index widened to ``cap`` positions (its entries need no
-    initialisation, see :func:`_pending_write`)."""
-    out = np.empty((mk.shape[0], cap), np.int32)
-    for r in range(mk.shape[0]):
-        for c in range(mk.shape[1]):
-            out[r, c] = mk[r, c]
-    return out
-
-
-@jit
-def _free_slot(pg, npd):
-    """A mark-index slot no kept record uses."""
-    used = 0
-    for d in range(npd):
-        if pg[d, _OK] != 0:
-            used |= 1 << pg[d, _PSLOT]
-    sl = 0
-    while used & (1 << sl):
-        sl += 1
-    return sl
-
-
-@jit
-def _pending_unlink(pg, npd, sp, v, hul):
-    """``v`` is unlinked from the list of the top ``hul[sp]``."""
-    for d in range(npd):
-        if pg[d, _OK] != 0 and pg[d, _PB] <= sp < pg[d, _PT]:
-            if sp == pg[d, _PB] and pg[d, _PLOST] != 0:
-                nxt = pg[d, _PLV]
-            else:
-                nxt = hul[sp + 1]
-            if v == nxt:
-                pg[d, _OK] = 0
-
-
 @jit
 def _grow(hul, ang, conv, nb):
     cap = 2 * hul.shape[0]
@@ -499,16 +339,16 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
     pg = np.zeros((PENDING, _COLS), np.int64)
     npd = 0
     nuid = 0
-    # dirty positions of pending ghosts (see _pending_write)
+    # dirty positions of pending ghosts (see _pending.pending_write)
     mk = np.empty((PENDING, cap), np.int32)
-    pool = np.empty((n // 2 + 64, 4), np.int64)  # the marks (see _pending_write)
+    pool = np.empty((n // 2 + 64, 4), np.int64)  # the marks (see _pending.pending_write)
     npool = 0
 
     for i in range(2, n + 1):
         if sp + 3 >= cap:
             hul, ang, conv, nb = _grow(hul, ang, conv, nb)
             cap = hul.shape[0]
-            mk = _grow_marks(mk, cap)
+            mk = grow_marks(mk, cap)
         ix = x[i]
         iy = y[i]
         s_old = sp
@@ -572,7 +412,7 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
                 pg[npd, _PLN] = ln
                 pg[npd, _PDN] = 0
                 pg[npd, _PDP] = 0
-                pg[npd, _PSLOT] = _free_slot(pg, npd)
+                pg[npd, _PSLOT] = free_slot(pg, npd)
                 nuid += 1
                 pg[npd, _PUID] = nuid
                 npd += 1
@@ -613,8 +453,8 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
                     if v == (lv if lost else hul[gb + 1]):
                         if lost:
                             if npd > 0:
-                                npool = _pending_write(pg, npd, gb + 1, lv, hul, ang, conv, nb,
-                                                                 mk, pool, npool)
+                                npool = pending_write(pg, npd, gb + 1, lv, hul, ang, conv, nb,
+                                                          mk, pool, npool)
                             hul[gb + 1] = lv
                             ang[gb + 1] = la
                             conv[gb + 1] = lc
@@ -656,7 +496,7 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
                             rm = wv1 > cum[v + 1]
                         if xs or rm:
                             if npd > 0:
-                                _pending_unlink(pg, npd, sp, v, hul)
+                                pending_unlink(pg, npd, sp, v, hul)
                             head[j] = nxt[m]
                             kill = i - 1
                             while kill >= v:
@@ -680,11 +520,11 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
                 if sp + 3 >= cap:
                     hul, ang, conv, nb = _grow(hul, ang, conv, nb)
                     cap = hul.shape[0]
-                    mk = _grow_marks(mk, cap)
+                    mk = grow_marks(mk, cap)
             # Push u at p = sp + 1 (the ghost bookkeeping first).
             p = sp + 1
             if npd > 0:
-                npool = _pending_write(pg, npd, p, u, hul, ang, conv, nb, mk, pool, npool)
+                npool = pending_write(pg, npd, p, u, hul, ang, conv, nb, mk, pool, npool)
             if gon:
                 if p == gb + 1:
                     if u == (lv if lost else hul[p]):  # never for u = i

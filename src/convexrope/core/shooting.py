@@ -77,6 +77,26 @@ def before(jx, jy, k1, a1x, a1y, b1x, b1y, k2, a2x, a2y, b2x, b2y):
 
 
 @jit
+def edge_hit(ox, oy, qx, qy, hx, hy, ax, ay, bx, by, oa, ob):
+    """How the ray from o with direction h - q meets edge (a, b), given the
+    sides ``oa``, ``ob`` of a and b (signs of cross(h - q, p - o)): 2 at
+    vertex a (on the line, beyond o), 3 a proper crossing beyond o, else 0.
+    The one hit classification of :func:`scan_ray` and of the box-tree
+    search (:func:`convexrope.core.raycast.first_hit`)."""
+    if oa == 0:
+        # vertex a on the line: a hit if beyond o
+        if dot_xy(ox, oy, ax, ay, qx, qy, hx, hy) > 0:
+            return 2
+        return 0
+    if oa != ob and ob != 0:
+        # proper crossing of the line; beyond o iff orient(a, b, o) and
+        # cross(b - a, h - q) have opposite signs
+        if orient_xy(ax, ay, bx, by, ox, oy) * cross_xy(ax, ay, bx, by, qx, qy, hx, hy) < 0:
+            return 3
+    return 0
+
+
+@jit
 def scan_ray(x, y, ox, oy, qx, qy, hx, hy, first, last):
     """First hit, strictly beyond the origin o, of the ray from o with
     direction h - q, with the chain of edges (first, first+1), ...,
@@ -109,18 +129,7 @@ def scan_ray(x, y, ox, oy, qx, qy, hx, hy, first, last):
         by = y[b]
         examined += 1
         ob = cross_xy(qx, qy, hx, hy, ox, oy, bx, by)
-        kind = 0
-        if oa == 0:
-            # vertex a on the line: a hit if beyond o
-            if dot_xy(ox, oy, ax, ay, qx, qy, hx, hy) > 0:
-                kind = 2
-        elif oa != ob and ob != 0:
-            # proper crossing of the line; beyond o iff orient(a, b, o) and
-            # cross(b - a, h - q) have opposite signs
-            if orient_xy(ax, ay, bx, by, ox, oy) * cross_xy(
-                ax, ay, bx, by, qx, qy, hx, hy
-            ) < 0:
-                kind = 3
+        kind = edge_hit(ox, oy, qx, qy, hx, hy, ax, ay, bx, by, oa, ob)
         if kind != 0:
             if best_kind == 0 or before(
                 ox, oy, kind, ax, ay, bx, by, best_kind, bax, bay, bbx, bby

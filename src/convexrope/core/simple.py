@@ -524,6 +524,15 @@ def _delete(e, tree, root):
 
 
 @jit
+def _take_slot(free, nfree, used):
+    """A slot for a new status edge: the last one freed, else a row not used
+    yet.  Returns ``(slot, nfree, used)``."""
+    if nfree > 0:
+        return free[nfree - 1], nfree - 1, used
+    return used, nfree, used + 1
+
+
+@jit
 def _fresh(slot, prio, tree):
     """Make ``slot`` an unlinked node of priority ``prio``."""
     rec = tree[slot]
@@ -696,18 +705,8 @@ def find_intersection_ordered(x, y, order):
         else:
             # Both start here.  The first is placed by a binary search, which
             # also catches a status edge through v (a touch).
-            if nfree > 0:
-                nfree -= 1
-                k = free[nfree]
-            else:
-                k = used
-                used += 1
-            if nfree > 0:
-                nfree -= 1
-                k2 = free[nfree]
-            else:
-                k2 = used
-                used += 1
+            k, nfree, used = _take_slot(free, nfree, used)
+            k2, nfree, used = _take_slot(free, nfree, used)
             state = (state * _LCG_MUL + _LCG_ADD) & _LCG_MASK
             _fresh(k, state, tree)
             state = (state * _LCG_MUL + _LCG_ADD) & _LCG_MASK
