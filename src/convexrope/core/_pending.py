@@ -163,7 +163,7 @@ def _kept(pg, npd, uid):
 @jit
 def grow_marks(mk, cap):
     """The mark index widened to ``cap`` positions (its entries need no
-    initialisation, see :func:`_pending_write`)."""
+    initialisation, see :func:`pending_write`)."""
     out = np.empty((mk.shape[0], cap), np.int32)
     for r in range(mk.shape[0]):
         for c in range(mk.shape[1]):
