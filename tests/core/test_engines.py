@@ -205,6 +205,20 @@ def test_fast_pass_jumps_on_combs(family):
     assert pushes(pts, rope_pass) > 5 * fast
 
 
+@pytest.mark.parametrize("marks", [1, 3, 8, 40])
+@pytest.mark.parametrize("m", [11, 40])
+def test_fast_pass_with_a_tiny_mark_pool(m, marks):
+    """The dirty-mark pool compacted again and again, and ghosts dropped
+    when it stays full: still exactly the paper pass's result."""
+    pts = G.filleted_comb(60, 120, m)
+    prep = prepare(pts, validate=False)
+    for x, y in ((prep.x, prep.y), (prep.xq, prep.yq)):
+        src, hull = rope_pass(x, y, np.zeros(N_STATS, np.int64))
+        for jm in (2, JUMP_MIN):
+            src2, hull2 = rope_pass_fast(x, y, np.zeros(N_STATS, np.int64), jm, marks)
+            assert np.array_equal(src, src2) and np.array_equal(hull, hull2)
+
+
 def test_fast_pass_stays_linear_on_filleted_combs():
     """U-shaped teeth of 40 vertices: the tooth's flank overwrites the
     arc's ghost far above its base.  With at most 8 dirty positions per

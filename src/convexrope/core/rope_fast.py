@@ -264,7 +264,7 @@ def _grow(hul, ang, conv, nb):
 
 
 @jit(nogil=True)
-def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
+def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN, marks=-1):
     """The CCW rope pass with logarithmic pops and re-pushes (module docstring).
 
     Same parameters and returns as :func:`convexrope.core.rope_pass.rope_pass`,
@@ -277,7 +277,9 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
     the boundary edge after them winds more than the boundary does).
 
     ``jump_min`` (at least 2): the shortest ghost worth a galloping search and
-    the number of single pops before a binary one.
+    the number of single pops before a binary one.  ``marks``: the capacity
+    of the dirty-mark pool (-1: n / 2 + 64; the tests make it tiny, so that
+    its compaction and the drops when it stays full run on small polygons).
 
     Examples
     --------
@@ -341,7 +343,8 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
     nuid = 0
     # dirty positions of pending ghosts (see _pending.pending_write)
     mk = np.empty((PENDING, cap), np.int32)
-    pool = np.empty((n // 2 + 64, 4), np.int64)  # the marks (see _pending.pending_write)
+    # the marks (see _pending.pending_write)
+    pool = np.empty((n // 2 + 64 if marks < 0 else max(1, marks), 4), np.int64)
     npool = 0
 
     for i in range(2, n + 1):
