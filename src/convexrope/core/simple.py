@@ -337,7 +337,8 @@ def _rotate_up(node, tree, root):
 
 @jit
 def _link_and_lift(f, below, above, tree, root):
-    """Finish inserting the new leaf ``f`` between ``below`` and ``above``.
+    """Finish inserting the new leaf slot ``f`` between slots ``below`` and
+    ``above``.
 
     Threads ``f`` into the in-order list, then rotates it up until the heap
     order of the priorities holds again.
@@ -358,7 +359,7 @@ def _link_and_lift(f, below, above, tree, root):
 
 @jit
 def _insert(f, tree, root):
-    """Insert edge ``f`` into the status by a binary search.
+    """Insert the edge in slot ``f`` into the status by a binary search.
 
     Used for the first of two edges starting at a vertex ``c``; then no status
     edge starts or stops at ``c``, so every status edge ``e`` is alive across
@@ -370,7 +371,7 @@ def _insert(f, tree, root):
     Parameters
     ----------
     f : int
-        Edge to insert.
+        Slot of the edge to insert (its row holds the edge and its ends).
     tree : ndarray of ``_NODE``
         Status table.
     root : ndarray of int64, shape (1,)
@@ -379,9 +380,11 @@ def _insert(f, tree, root):
     Returns
     -------
     hit : int
-        A status edge through ``c`` (then nothing was inserted), else ``-1``.
+        The slot of a status edge through ``c`` (then nothing was inserted),
+        else ``-1``.
     below, above : int
-        The new neighbours of ``f`` in the status (``-1`` for none).
+        The slots of the new neighbours of ``f`` in the status (``-1`` for
+        none).
     """
     cx = tree[f]["sx"]
     cy = tree[f]["sy"]
@@ -424,7 +427,8 @@ def _insert(f, tree, root):
 
 @jit
 def _insert_beside(anchor, f, up, tree, root):
-    """Insert ``f`` as the in-order neighbour of ``anchor`` (no comparisons).
+    """Insert slot ``f`` as the in-order neighbour of slot ``anchor`` (no
+    comparisons).
 
     Used for the second of two edges starting at the same vertex: no other
     status edge passes through that vertex then, so the two are adjacent.
@@ -432,9 +436,9 @@ def _insert_beside(anchor, f, up, tree, root):
     Parameters
     ----------
     anchor : int
-        Edge already in the status.
+        Slot of an edge already in the status.
     f : int
-        Edge to insert.
+        Slot of the edge to insert.
     up : bool
         Insert just above ``anchor`` (else just below).
     tree, root : ndarray
@@ -443,7 +447,7 @@ def _insert_beside(anchor, f, up, tree, root):
     Returns
     -------
     below, above : int
-        The new neighbours of ``f`` in the status (``-1`` for none).
+        The slots of the new neighbours of ``f`` (``-1`` for none).
     """
     if up:
         below = anchor
@@ -484,12 +488,14 @@ def _insert_beside(anchor, f, up, tree, root):
 
 @jit
 def _delete(e, tree, root):
-    """Remove edge ``e`` from the status (by handle, no comparisons).
+    """Remove the edge in slot ``e`` from the status (by handle, no
+    comparisons).
 
     Returns
     -------
     below, above : int
-        The former neighbours of ``e``, now adjacent (``-1`` for none).
+        The slots of the former neighbours of ``e``, now adjacent (``-1`` for
+        none).
     """
     below = tree[e]["prev"]
     above = tree[e]["next"]
