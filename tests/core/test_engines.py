@@ -28,7 +28,7 @@ from results import ropes_differences
 
 import convexrope
 from convexrope.core import raycast
-from convexrope.core.rope_fast import JUMP_MIN, rope_pass_fast
+from convexrope.core.rope_fast import JUMP_MIN, _log_write, _written_since, rope_pass_fast
 from convexrope.core.rope_pass import N_STATS, STAT_PATCHES, STAT_PUSHES, rope_pass
 from convexrope.core.validate import prepare
 from convexrope.testing import check_ropes
@@ -205,33 +205,57 @@ def test_fast_pass_jumps_on_combs(family):
     assert pushes(pts, rope_pass) > 5 * fast
 
 
-@pytest.mark.parametrize("marks", [1, 3, 8, 40])
-@pytest.mark.parametrize("m", [11, 40])
-def test_fast_pass_with_a_tiny_mark_pool(m, marks):
-    """The dirty-mark pool compacted again and again, and ghosts dropped
-    when it stays full: still exactly the paper pass's result."""
+def test_write_log_against_brute_force():
+    """``_written_since`` gives the highest position written after a time,
+    whatever the order of the writes."""
+    R = random.Random(7)
+    for _ in range(200):
+        size = R.randint(1, 60)
+        wt = np.empty(size + 1, np.int64)
+        wp = np.empty(size + 1, np.int64)
+        h = 0
+        writes = []
+        for t in range(1, R.randint(1, 80)):
+            p = R.randint(1, size)
+            writes.append((t, p))
+            h = _log_write(wt, wp, h, t, p)
+            assert h <= size
+            for since in range(t + 1):
+                want = max((q for s, q in writes if s > since), default=0)
+                assert _written_since(wt, wp, h, since) == want
+
+
+@pytest.mark.parametrize("m", [11, 40, 100])
+def test_restored_chains_on_filleted_combs(m):
+    """Every tooth's flank overwrites the arc's chain far above the top,
+    and the chain is restored when the flank is unlinked again: exactly
+    the paper pass's result, with every search path (jump_min 2)."""
     pts = G.filleted_comb(60, 120, m)
     prep = prepare(pts, validate=False)
     for x, y in ((prep.x, prep.y), (prep.xq, prep.yq)):
         src, hull = rope_pass(x, y, np.zeros(N_STATS, np.int64))
         for jm in (2, JUMP_MIN):
-            src2, hull2 = rope_pass_fast(x, y, np.zeros(N_STATS, np.int64), jm, marks)
+            src2, hull2 = rope_pass_fast(x, y, np.zeros(N_STATS, np.int64), jm)
             assert np.array_equal(src, src2) and np.array_equal(hull, hull2)
 
 
-def test_fast_pass_stays_linear_on_filleted_combs():
-    """U-shaped teeth of 40 vertices: the tooth's flank overwrites the
-    arc's ghost far above its base.  With at most 8 dirty positions per
-    ghost the pass made 7.2 steps per vertex at n = 34,406 and 18.9 at
-    n = 137,606 (quadratic); now 7.2 at both."""
+@pytest.mark.parametrize("m", [40, 100])
+def test_fast_pass_stays_linear_on_filleted_combs(m):
+    """U-shaped teeth: the tooth's flank overwrites the arc's chain far
+    above the top.  While such ghosts were kept in records with dirty
+    marks (at most 16 of them), teeth of 40 vertices took 7.2 steps per
+    vertex at n = 34,406 and 137,606 but 11.3 at 550,406, and teeth of 100
+    vertices 6.1, 13.5 and 35.9 at 82,406 to 1,318,406; with restored
+    chains 4 to 6 at every size (5.1 and 5.0 here for 40, 6.1 and 5.2
+    for 100)."""
     steps = []
     for teeth in (800, 3200):
-        prep = prepare(G.filleted_comb(teeth, 2 * teeth, 40), validate=False)
+        prep = prepare(G.filleted_comb(teeth, 2 * teeth, m), validate=False)
         st_ = np.zeros(N_STATS, np.int64)
         rope_pass_fast(prep.x, prep.y, st_)
         steps.append((st_[STAT_PUSHES] + st_[STAT_PATCHES]) / prep.n)
-    assert steps[1] < 10.0
-    assert steps[1] < 1.25 * steps[0]
+    assert steps[1] < 7.0
+    assert steps[1] < 1.15 * steps[0]
 
 
 @pytest.mark.parametrize("family", sorted(FAMILIES))

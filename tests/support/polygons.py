@@ -576,7 +576,7 @@ def filleted_comb(teeth, facets, m):
     is ``m`` vertices on a half ellipse hanging from the bar.  The flank of
     a U stays on the rope while its bottom wraps the arc, so the arc's chain
     is re-walked under a stack overwritten far above where it was popped
-    (the fast pass's pending ghosts with many dirty positions).
+    (the fast pass restores that chain after the flank is unlinked).
 
     Vertex count: 6 + facets + (m + 1) * teeth.  CCW, integer coordinates."""
     if teeth < 1 or facets < 2 or m < 1:

@@ -11,31 +11,31 @@ left or goes straight at every vertex, by less than pi in total.
   segments that see ``i`` strictly on their right are consecutive (Lemma 1
   in ``docs/algorithm.md``), so the pops inside one run are found by a
   binary search.
-* **Re-pushing (Fig. 9 case A).**  Entries popped from the stack stay in its
-  array above the top (a *ghost*).  The most-CW chain that case A walks from
-  the top is exactly that ghost as long as nothing was linked to or
-  unlinked from its vertices (the ghost bookkeeping below); its path angles
-  are still right because the entries below it did not change.  Along a
-  convex run of the ghost the walk is jumped over by a galloping search for
-  the first segment that sees ``i`` on its right (case A ends there), after
-  certifying that neither case B nor case C can fire on the skipped
-  vertices: case B is a property of the entry alone (a prefix count of
-  "concave" entries), case C cannot fire when every skipped vertex lies
-  strictly on one side of the line ``(i-1, i)``, which inside a convex run
-  is decided exactly from the ends and one turning point (Lemma 2).
-* **Pending ghosts.**  When the top falls below a ghost's base, the stretch
-  just popped becomes the ghost and the old one is kept as *pending*
-  (``PENDING`` of them): case A resumes it once the top is back at its base
-  and the vertices linked there since are unlinked again (blunt comb tips).
-  A pending ghost is dropped when an entry it relies on changes for good; a
-  position overwritten above its first entry only marks it until the same
-  vertex is written back there (``DIRTY`` marks in its record, more in a
-  pool found in O(1), while less than half of it is dirty).
+* **Re-pushing (Fig. 9 case A).**  Every vertex is pushed as ``i`` once,
+  on top of its source; case A only pushes the most-CW element of the top's
+  list, pushed there before.  So the stack is always a path from vertex 0 in
+  the tree of first pushes, and the most-CW chain that case A walks from the
+  top stays in the stack's array above the top (a *ghost*), with its path
+  windings, run starts and case-B counts.  Along a convex run of the ghost
+  the walk is jumped over by a galloping search for the first segment that
+  sees ``i`` on its right (case A ends there), after certifying that
+  neither case B nor case C can fire on the skipped vertices: case B is a
+  property of the entry alone (a prefix count of "concave" entries), case C
+  cannot fire when every skipped vertex lies strictly on one side of the
+  line ``(i-1, i)``, which inside a convex run is decided exactly from the
+  ends and one turning point (Lemma 2).
+* **Restoring a chain.**  Pushing ``i`` replaces the chain above the top;
+  the replaced one cannot change until case B or C unlinks ``i`` (and what
+  was linked after it) from the top's list again (blunt comb tips, filleted
+  teeth).  Then the positions written since are rewritten from the list
+  heads, found from a log of writes in O(log n): the array holds the whole
+  chain again, so no ghost is ever lost.
 
 Whatever cannot be certified is walked one step at a time as the paper
 does, so the result is the paper pass's result on every polygon; only the
 counters differ (``stats``: a jump counts as one push and one patch
-iteration, its predicate evaluations count as tests).
+iteration, its predicate evaluations count as tests; a position rewritten
+when a chain is restored counts as a push and two turns).
 
 Section, step and figure numbers refer to Peshkin and Sanderson 1986.
 """
@@ -45,26 +45,6 @@ from __future__ import annotations
 import numpy as np
 
 from ..config import jit
-from ._pending import (
-    _COLS,
-    _OK,
-    _PB,
-    _PDN,
-    _PDP,
-    _PLA,
-    _PLC,
-    _PLN,
-    _PLOST,
-    _PLV,
-    _PSLOT,
-    _PT,
-    _PUID,
-    PENDING,
-    free_slot,
-    grow_marks,
-    pending_unlink,
-    pending_write,
-)
 from .predicates import cross_xy, dot_xy, orient_xy
 from .rope_pass import STAT_PATCHES, STAT_PUSHES, STAT_TESTS, STAT_TURNS, _add_turn, _turn
 from .rope_pass import _line_meets_segment as _xs
@@ -247,39 +227,53 @@ def _gallop(x, y, hul, conv, nb, base, top, i):
 
 
 @jit
-def _grow(hul, ang, conv, nb):
-    cap = 2 * hul.shape[0]
-    h2 = np.empty(cap, np.int64)
-    a2 = np.zeros(cap, np.int64)
-    c2 = np.zeros(cap, np.int64)
-    b2 = np.zeros(cap, np.int64)
-    # element by element: a slice assignment makes numba compile its shape
-    # check and error message (seconds of the first compile)
-    for k in range(hul.shape[0]):
-        h2[k] = hul[k]
-        a2[k] = ang[k]
-        c2[k] = conv[k]
-        b2[k] = nb[k]
-    return h2, a2, c2, b2
+def _log_write(wt, wp, h, t, p):
+    """Record that positions up to ``p`` were written at time ``t`` (later
+    than every recorded time) in the write log ``wt[:h], wp[:h]``, and
+    return its new length.  The log keeps only the writes no later write
+    reaches above: times increase and positions strictly decrease along
+    it, so it never holds more entries than there are positions."""
+    while h > 0 and wp[h - 1] <= p:
+        h -= 1
+    wt[h] = t
+    wp[h] = p
+    return h + 1
+
+
+@jit
+def _written_since(wt, wp, h, t):
+    """The highest position written after time ``t`` (0 if none): the
+    first entry of the log later than ``t`` (a binary search)."""
+    lo = 0
+    hi = h
+    while lo < hi:
+        mid = (lo + hi) >> 1
+        if wt[mid] > t:
+            hi = mid
+        else:
+            lo = mid + 1
+    return wp[lo] if lo < h else 0
 
 
 @jit(nogil=True)
-def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN, marks=-1):
+def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
     """The CCW rope pass with logarithmic pops and re-pushes (module docstring).
 
     Same parameters and returns as :func:`convexrope.core.rope_pass.rope_pass`,
     and the same values; only the counters added to ``stats`` differ.
 
-    Per stack position ``p`` it keeps, besides the vertex ``hul[p]`` and the
-    winding ``ang[p]`` of the path segment ending there, ``conv[p]`` (start
-    of the convex run ending at ``p``) and ``nb[p]`` (how many entries in
-    ``2 .. p`` are concave in the sense of Fig. 9 case B: continuing along
-    the boundary edge after them winds more than the boundary does).
+    The stack's array holds, at positions ``1 .. et``, the whole most-CW
+    chain from vertex 0 (the *chain*, ``docs/algorithm.md``): the stack is
+    ``1 .. sp``, the ghost that Fig. 9 case A would re-walk is
+    ``sp + 1 .. et``.  Per position ``p`` it keeps the vertex ``hul[p]``,
+    the winding ``ang[p]`` of the path segment ending there, ``conv[p]``
+    (start of the convex run ending at ``p``, 0 until computed) and
+    ``nb[p]`` (how many entries in ``2 .. p`` are concave in the sense of
+    Fig. 9 case B: continuing along the boundary edge after them winds more
+    than the boundary does).
 
     ``jump_min`` (at least 2): the shortest ghost worth a galloping search and
-    the number of single pops before a binary one.  ``marks``: the capacity
-    of the dirty-mark pool (-1: n / 2 + 64; the tests make it tiny, so that
-    its compaction and the drops when it stays full run on small polygons).
+    the number of single pops before a binary one.
 
     Examples
     --------
@@ -302,11 +296,23 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN, marks=-1):
     cum = np.zeros(n + 1, np.int64)  # winding of cumangl(i), edge (i-1, i)
     for i in range(2, n + 1):
         cum[i] = _add_turn(cum[i - 1], x, y, i - 2, i - 1, i)
+    # The stack is always a path of the tree of first pushes (below), so it
+    # never holds more than the n + 2 vertices -1, 0 .. n: no growth.
     cap = n + 4
     hul = np.empty(cap, np.int64)
     ang = np.zeros(cap, np.int64)
     conv = np.zeros(cap, np.int64)  # 0: not computed yet
     nb = np.zeros(cap, np.int64)
+    # A vertex displaced from the head of its list by a newer one: where
+    # its chain ended then and when (the write clock), so that its chain
+    # can be restored once the newer ones are unlinked again.
+    saved_end = np.empty(n + 1, np.int64)
+    saved_at = np.empty(n + 1, np.int64)
+    # the write log (see _log_write)
+    wt = np.empty(cap, np.int64)
+    wp = np.empty(cap, np.int64)
+    nlog = 0
+    clock = 0
     turns = n - 1
     tests = 0
     pushes = 2
@@ -319,42 +325,16 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN, marks=-1):
     conv[1] = 1
     conv[2] = 1
     sp = 2
+    et = 2
     source[1] = 0
     vtx[0] = 1
     nxt[0] = -1
     head[0] = 0
     nodes = 1
-    # The ghost: positions gb+1 .. gt hold the most-CW chain from hul[gb]
-    # with its path windings, run starts and case-B counts; the entry of
-    # position gb+1 may be overwritten, it is then kept in lv, la, lc, ln.
-    gon = False
-    gb = 0
-    gt = 0
-    lost = False
-    lv = 0
-    la = 0
-    lc = 0
-    ln = 0
-    # Pending ghosts: ghosts replaced when the top fell below their base,
-    # newest (lowest base) last.  Fig. 9 re-walks one once the top is back at
-    # its base and the entries linked to that vertex since are unlinked.
-    pg = np.zeros((PENDING, _COLS), np.int64)
-    npd = 0
-    nuid = 0
-    # dirty positions of pending ghosts (see _pending.pending_write)
-    mk = np.empty((PENDING, cap), np.int32)
-    # the marks (see _pending.pending_write)
-    pool = np.empty((n // 2 + 64 if marks < 0 else max(1, marks), 4), np.int64)
-    npool = 0
 
     for i in range(2, n + 1):
-        if sp + 3 >= cap:
-            hul, ang, conv, nb = _grow(hul, ang, conv, nb)
-            cap = hul.shape[0]
-            mk = grow_marks(mk, cap)
         ix = x[i]
         iy = y[i]
-        s_old = sp
         # Test for disagreement (Bykat detection).  The top is i - 1, so this
         # is also Fig. 9 case B's test on the top entry: it completes nb[sp].
         turns += 1
@@ -390,174 +370,107 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN, marks=-1):
                     sp = hi - 1
             else:
                 sp -= 1
-        if sp < s_old and not (gon and sp >= gb):
-            while npd > 0 and pg[npd - 1, _OK] == 0:
-                npd -= 1
-            if gon and gt - gb >= jump_min:
-                if npd == PENDING:
-                    # drop a dropped record if there is one, else the oldest
-                    w = 0
-                    for r in range(PENDING):
-                        if pg[r, _OK] == 0:
-                            w = r
-                            break
-                    for r in range(w, PENDING - 1):
-                        for c in range(_COLS):
-                            pg[r, c] = pg[r + 1, c]
-                    npd -= 1
-                pg[npd, _OK] = 1
-                pg[npd, _PB] = gb
-                pg[npd, _PT] = gt
-                pg[npd, _PLOST] = 1 if lost else 0
-                pg[npd, _PLV] = lv
-                pg[npd, _PLA] = la
-                pg[npd, _PLC] = lc
-                pg[npd, _PLN] = ln
-                pg[npd, _PDN] = 0
-                pg[npd, _PDP] = 0
-                pg[npd, _PSLOT] = free_slot(pg, npd)
-                nuid += 1
-                pg[npd, _PUID] = nuid
-                npd += 1
-            gon = True
-            gb = sp
-            gt = s_old
-            lost = False
-        # Patch up the convex path (Fig. 9), then push i.
+        # Patch up the convex path (Fig. 9), then push i.  The most-CW
+        # element of the top's list is the next entry of the chain.
         tried = -1
         while True:
             j = hul[sp]
             m = head[j]
-            u = i
-            final = True
-            if m >= 0:
-                v = vtx[m]
-                if npd > 0 and not (gon and sp == gb and v == (lv if lost else hul[gb + 1])):
-                    d = npd - 1
-                    while d >= 0 and pg[d, _PB] <= sp:
-                        if (pg[d, _OK] != 0 and pg[d, _PB] == sp and pg[d, _PDN] == 0
-                                and pg[d, _PDP] == 0
-                                and v == (pg[d, _PLV] if pg[d, _PLOST] != 0 else hul[sp + 1])):
-                            break
-                        d -= 1
-                    if d >= 0 and pg[d, _PB] == sp:
-                        gon = True  # back to a pending ghost
-                        gb = sp
-                        gt = pg[d, _PT]
-                        lost = pg[d, _PLOST] != 0
-                        lv = pg[d, _PLV]
-                        la = pg[d, _PLA]
-                        lc = pg[d, _PLC]
-                        ln = pg[d, _PLN]
-                        pg[d, _OK] = 0
-                        while npd > 0 and pg[npd - 1, _OK] == 0:
-                            npd -= 1
-                if gon and sp == gb and gb >= tried and gt - gb >= jump_min:
-                    if v == (lv if lost else hul[gb + 1]):
-                        if lost:
-                            if npd > 0:
-                                npool = pending_write(pg, npd, gb + 1, lv, hul, ang, conv, nb,
-                                                          mk, pool, npool)
-                            hul[gb + 1] = lv
-                            ang[gb + 1] = la
-                            conv[gb + 1] = lc
-                            nb[gb + 1] = ln
-                            lost = False
-                        q, tq = _gallop(x, y, hul, conv, nb, gb, gt, i)
-                        tests += tq
-                        # a failed search is retried only after as many
-                        # single steps as it cost, so it never costs more
-                        # than twice the walk it tried to skip
-                        tried = q + 1 if q > gb else gb + tq
-                        if q > gb:
-                            if q > 2 * n + 9:
-                                raise ValueError(
-                                    "convex path overflow: the polygon is not simple")
-                            sp = q
-                            gb = q
-                            if gb >= gt:
-                                gon = False
-                            pushes += 1
-                            patches += 1
-                            continue
-                patches += 1
-                turns += 1
-                jx = x[j]
-                jy = y[j]
-                vx = x[v]
-                vy = y[v]
-                tv = _turn(jx, jy, vx, vy, ix, iy)
-                if tv >= 0:
-                    if tv > 0:
-                        tests += 1
-                        xs = _xs(vx, vy, jx, jy, x[i - 1], y[i - 1], ix, iy)
-                        rm = False
-                        if not xs:
-                            wv = _add_turn(ang[sp], x, y, hul[sp - 1], j, v)
-                            wv1 = _add_turn(wv, x, y, j, v, v + 1)
-                            turns += 2
-                            rm = wv1 > cum[v + 1]
-                        if xs or rm:
-                            if npd > 0:
-                                pending_unlink(pg, npd, sp, v, hul)
-                            head[j] = nxt[m]
-                            kill = i - 1
-                            while kill >= v:
-                                dead = source[kill]
-                                source[kill] = -2 - v
-                                if dead < -1:
-                                    kill = -dead - 2
-                                kill -= 1
-                            continue
-                    u = v  # case A: extend the path through v
-                    final = False
-            if final:
-                source[i] = j
-                vtx[nodes] = i
-                nxt[nodes] = head[j]
-                head[j] = nodes
-                nodes += 1
-            else:
-                if sp > 2 * n + 8:
-                    raise ValueError("convex path overflow: the polygon is not simple")
-                if sp + 3 >= cap:
-                    hul, ang, conv, nb = _grow(hul, ang, conv, nb)
-                    cap = hul.shape[0]
-                    mk = grow_marks(mk, cap)
-            # Push u at p = sp + 1 (the ghost bookkeeping first).
-            p = sp + 1
-            if npd > 0:
-                npool = pending_write(pg, npd, p, u, hul, ang, conv, nb, mk, pool, npool)
-            if gon:
-                if p == gb + 1:
-                    if u == (lv if lost else hul[p]):  # never for u = i
-                        gb = p
-                        lost = False
-                        if gb >= gt:
-                            gon = False
-                    elif not lost:
-                        lost = True
-                        lv = hul[p]
-                        la = ang[p]
-                        lc = conv[p]
-                        ln = nb[p]
-                else:
-                    gon = False
-            k = hul[sp - 1]
-            turns += 1
-            w = _add_turn(ang[sp], x, y, k, j, u)
-            hul[p] = u
-            ang[p] = w
-            conv[p] = 0  # computed on first use
-            if not final:
-                bad = 0
-                if u < n and _add_turn(w, x, y, j, u, u + 1) > cum[u + 1]:
-                    bad = 1
-                nb[p] = nb[p - 1] + bad
-            sp = p
-            pushes += 1
-            if final:
+            if m < 0:
                 break
+            v = vtx[m]
+            if sp >= tried and et - sp >= jump_min:
+                q, tq = _gallop(x, y, hul, conv, nb, sp, et, i)
+                tests += tq
+                # a failed search is retried only after as many single
+                # steps as it cost, so it never costs more than twice the
+                # walk it tried to skip
+                tried = q + 1 if q > sp else sp + tq
+                if q > sp:
+                    sp = q
+                    pushes += 1
+                    patches += 1
+                    continue
+            patches += 1
+            turns += 1
+            jx = x[j]
+            jy = y[j]
+            vx = x[v]
+            vy = y[v]
+            tv = _turn(jx, jy, vx, vy, ix, iy)
+            if tv < 0:
+                break
+            if tv > 0:
+                tests += 1
+                xs = _xs(vx, vy, jx, jy, x[i - 1], y[i - 1], ix, iy)
+                rm = False
+                if not xs:
+                    wv = _add_turn(ang[sp], x, y, hul[sp - 1], j, v)
+                    wv1 = _add_turn(wv, x, y, j, v, v + 1)
+                    turns += 2
+                    rm = wv1 > cum[v + 1]
+                if xs or rm:
+                    head[j] = nxt[m]
+                    kill = i - 1
+                    while kill >= v:
+                        dead = source[kill]
+                        source[kill] = -2 - v
+                        if dead < -1:
+                            kill = -dead - 2
+                        kill -= 1
+                    # The chain below j is now that of the next element
+                    # of its list, as it was when v displaced it: rewrite
+                    # the positions written since.
+                    m = head[j]
+                    if m < 0:
+                        et = sp
+                        continue
+                    c = vtx[m]
+                    et = saved_end[c]
+                    top = min(et, _written_since(wt, wp, nlog, saved_at[c]))
+                    u = c
+                    for p in range(sp + 1, top + 1):
+                        if p > sp + 1:
+                            u = vtx[head[hul[p - 1]]]
+                        w = _add_turn(ang[p - 1], x, y, hul[p - 2], hul[p - 1], u)
+                        hul[p] = u
+                        ang[p] = w
+                        conv[p] = 0
+                        bad = 0
+                        if u < n and _add_turn(w, x, y, hul[p - 1], u, u + 1) > cum[u + 1]:
+                            bad = 1
+                        nb[p] = nb[p - 1] + bad
+                    if top > sp:
+                        turns += 2 * (top - sp)
+                        pushes += top - sp
+                        clock += 1
+                        nlog = _log_write(wt, wp, nlog, clock, top)
+                    continue
+            # Case A: extend the path through v, the chain's next entry.
+            sp += 1
+            pushes += 1
+        # Push i at sp + 1 as the most-CW element of the top's list: the
+        # chain now ends at i; the one it replaces is saved for a restore.
+        j = hul[sp]
+        if head[j] >= 0:
+            v = vtx[head[j]]
+            saved_end[v] = et
+            saved_at[v] = clock
+        source[i] = j
+        vtx[nodes] = i
+        nxt[nodes] = head[j]
+        head[j] = nodes
+        nodes += 1
+        p = sp + 1
+        turns += 1
+        ang[p] = _add_turn(ang[sp], x, y, hul[sp - 1], j, i)
+        hul[p] = i
+        conv[p] = 0  # computed on first use
+        sp = p
+        et = p
+        pushes += 1
+        clock += 1
+        nlog = _log_write(wt, wp, nlog, clock, p)
 
     source[0] = source[n]
     for k in range(n + 1):
