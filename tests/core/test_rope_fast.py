@@ -17,7 +17,7 @@ import random
 import numpy as np
 import pytest
 
-from convexrope.core.rope_fast import _conv_at, _gallop, _one_side, _right
+from convexrope.core.rope_fast import _conv_at, _gallop, _last_on_side, _right, _straight
 
 
 def orient(a, b, c):
@@ -133,9 +133,10 @@ def test_lemma1_right_segments_are_consecutive(seed):
 
 
 @pytest.mark.parametrize("seed", range(40))
-def test_lemma2_one_side(seed):
-    """``_one_side`` decides exactly whether a convex run lies strictly on
-    one side of a line (its ends and at most one turning point)."""
+def test_lemma2_last_on_side(seed):
+    """``_last_on_side`` finds exactly how far a convex run stays strictly on
+    one side of a line (two binary searches, Lemma 2), with a logarithmic
+    number of predicates."""
     R = random.Random(seed)
     chain = arc_run(R, R.randint(3, 30), radius=R.choice([40, 1000]))
     n = len(chain)
@@ -153,9 +154,13 @@ def test_lemma2_one_side(seed):
             s = orient(a, b, chain[base - 1])
             if s == 0:
                 continue
+            want = base
             for q in range(base + 1, n + 1):
-                want = all(s * orient(a, b, chain[k - 1]) > 0 for k in range(base, q + 1))
-                assert _one_side(x, y, hul, base, q, h, i, s) == want
+                if want == q - 1 and s * orient(a, b, chain[q - 1]) > 0:
+                    want = q
+                r, tests = _last_on_side(x, y, hul, base, q, h, i, s)
+                assert r == want
+                assert tests <= 2 * math.ceil(math.log2(q - base + 1)) + 3
                 checked += 1
     assert checked > 0
 
@@ -174,6 +179,7 @@ def test_gallop_is_sound(seed):
     x, y, hul, conv = arrays(chain, [(0, 0), (0, 0)])
     h, i = n, n + 1
     skipped = 0
+    full = 0
     for _ in range(150):
         nb = np.zeros(hul.shape[0], np.int64)
         if R.random() < 0.3:
@@ -196,4 +202,58 @@ def test_gallop_is_sound(seed):
                 assert orient(chain[p - 2], chain[p - 1], b) >= 0  # case A, not a stop
                 assert s * orient(a, b, chain[p - 1]) > 0  # no case C
             assert nb[q] == nb[base]  # no case B
+        # and it skips as far as the walk certifiably goes (Lemmas 1-3):
+        # to the first segment seeing i, concave entry or vertex off the
+        # side of i - 1 (the chain is one run), unless i is on the line of
+        # the first segment or hul[base] on the line (i - 1, i)
+        s = orient(a, b, chain[base - 1])
+        if s != 0 and orient(chain[base - 1], chain[base], b) != 0:
+            want = base
+            for p in range(base + 1, n + 1):
+                if (orient(chain[p - 2], chain[p - 1], b) < 0 or nb[p] != nb[base]
+                        or s * orient(a, b, chain[p - 1]) <= 0):
+                    break
+                want = p
+            assert q == want
+            full += 1
     assert skipped > 0
+    assert full > 0
+
+
+@pytest.mark.parametrize("seed", range(30))
+def test_straight_stretch(seed):
+    """``_straight`` finds the last vertex of a straight stretch of the run
+    that ``i`` lies on or beyond (on the ray of the first segment)."""
+    R = random.Random(seed)
+    step = (R.randint(1, 4), R.randint(-3, 3))
+    k = R.randint(2, 12)
+    line = [(step[0] * t, step[1] * t) for t in range(k)]
+    # then turn left and go on as a run
+    tail = []
+    d = step
+    p = line[-1]
+    for _ in range(R.randint(0, 6)):
+        d = (d[0] - d[1] // 2 - 1 if d[1] >= 0 else d[0] - d[1] // 2, d[1] + max(1, abs(d[0]) // 2))
+        p = (p[0] + d[0], p[1] + d[1])
+        tail.append(p)
+    chain = line + tail
+    if not is_run(chain):
+        chain = line
+    n = len(chain)
+    x, y, hul, conv = arrays(chain, [(0, 0)])
+    i = n
+    for t in range(1, k + 4):
+        x[i], y[i] = step[0] * t, step[1] * t
+        base = R.randint(1, k - 1)
+        if t < base:  # i must be at or beyond hul[base + 1] = chain[base]
+            continue
+        want = base + 1
+        for q in range(base + 1, n + 1):
+            pt = chain[q - 1]
+            if orient(chain[0], chain[1], pt) == 0 and dot(pt, pt, pt, (x[i], y[i])) >= 0 \
+                    and dot(chain[0], chain[1], pt, (x[i], y[i])) >= 0:
+                want = q
+            else:
+                break
+        q, _ = _straight(x, y, hul, conv, base, n, i)
+        assert q == want

@@ -114,24 +114,78 @@ def _inc(x, y, hul, h, i, k, s):
 
 
 @jit
-def _one_side(x, y, hul, base, q, h, i, s):
-    """Whether ``hul[base..q]`` (a convex run) lies strictly on side ``s`` of
-    the line ``(h, i)``, given that ``hul[base]`` does (Lemma 2)."""
+def _last_on_side(x, y, hul, base, q, h, i, s):
+    """The last position ``r`` (``base <= r <= q``) such that every vertex of
+    ``hul[base..r]`` (a convex run) lies strictly on side ``s`` of the line
+    ``(h, i)``, given that ``hul[base]`` does (Lemma 2: the side changes
+    monotonically on each of at most two stretches).  Two binary searches;
+    returns ``(r, predicate evaluations)``."""
     if q == base:
-        return True
-    if _side(x, y, h, i, hul[q], s) <= 0:
-        return False
-    if _inc(x, y, hul, h, i, base + 1, s) >= 0 or _inc(x, y, hul, h, i, q, s) <= 0:
-        return True
-    lo = base + 1  # decreasing there
-    hi = q  # increasing there
+        return base, 0
+    tests = 1
+    if _inc(x, y, hul, h, i, base + 1, s) >= 0:
+        # rising (or level) first: it can only fall after its last rise
+        tests += 1
+        if _inc(x, y, hul, h, i, q, s) >= 0:
+            return q, tests  # never falls
+        lo = base + 1  # not falling there
+        hi = q  # falling there
+        while hi - lo > 1:
+            mid = (lo + hi) >> 1
+            tests += 1
+            if _inc(x, y, hul, h, i, mid, s) < 0:
+                hi = mid
+            else:
+                lo = mid
+        top = q
+        lo = hi - 1  # the last vertex before the fall: above hul[base]
+    else:
+        # falling first, then level, then rising: only the fall can cross
+        tests += 1
+        if _inc(x, y, hul, h, i, q, s) <= 0:
+            top = q
+        else:
+            lo = base + 1  # falling there
+            hi = q  # rising there
+            while hi - lo > 1:
+                mid = (lo + hi) >> 1
+                tests += 1
+                if _inc(x, y, hul, h, i, mid, s) > 0:
+                    hi = mid
+                else:
+                    lo = mid
+            top = hi - 1  # the lowest vertex
+        lo = base
+    # hul[lo] is on side s and the side does not rise along lo .. top
+    tests += 1
+    if _side(x, y, h, i, hul[top], s) > 0:
+        return q, tests  # the lowest point of the stretch is on side s
+    hi = top
     while hi - lo > 1:
         mid = (lo + hi) >> 1
-        if _inc(x, y, hul, h, i, mid, s) >= 0:
-            hi = mid
-        else:
+        tests += 1
+        if _side(x, y, h, i, hul[mid], s) > 0:
             lo = mid
-    return _side(x, y, h, i, hul[hi - 1], s) > 0
+        else:
+            hi = mid
+    return lo, tests
+
+
+@jit
+def _run_end(x, y, hul, conv, base, top):
+    """The last position ``q <= top`` of the convex run through segment
+    ``base + 1`` (``conv`` is non-decreasing along the chain)."""
+    lo = base + 2
+    hi = top
+    if _conv_at(x, y, hul, conv, hi) > base:
+        while hi - lo > 1:
+            mid = (lo + hi) >> 1
+            if conv[mid] <= base:
+                lo = mid
+            else:
+                hi = mid
+        hi = lo
+    return hi
 
 
 @jit
@@ -144,18 +198,7 @@ def _gallop(x, y, hul, conv, nb, base, top, i):
     tests = 1
     if _conv_at(x, y, hul, conv, base + 2) > base or _right(x, y, hul, base + 1, ix, iy):
         return base, tests  # a run of one segment, or case A stops at once
-    # the convex run through base + 1 (conv is non-decreasing along the ghost)
-    lo = base + 2
-    hi = top
-    if _conv_at(x, y, hul, conv, hi) > base:
-        while hi - lo > 1:
-            mid = (lo + hi) >> 1
-            if conv[mid] <= base:
-                lo = mid
-            else:
-                hi = mid
-        hi = lo
-    qrun = hi
+    qrun = _run_end(x, y, hul, conv, base, top)
     # galloping search for a segment seeing i on its right (Lemma 1)
     prev = base + 1
     t = 2
@@ -173,14 +216,55 @@ def _gallop(x, y, hul, conv, nb, base, top, i):
             break
         t *= 2
     if found < 0:
-        # no probe saw i on its right; neither does any segment of the run
-        # when i lies strictly outside its chord (Lemma 1, second part)
-        a = hul[qrun]
+        # No probe saw i on its right.  When i lies strictly left of the ray
+        # from hul[base] to hul[p], i.e. strictly outside the chord of
+        # base .. p, no segment of that stretch sees it unless the last one
+        # does (Lemma 1, second part); that holds for a prefix of p (Lemma 3).
         b = hul[base]
+        bx = x[b]
+        by = y[b]
+        c = hul[base + 1]
         tests += 1
-        if orient_xy(x[a], y[a], x[b], y[b], ix, iy) >= 0:
-            return base, tests
-        q = qrun
+        if orient_xy(bx, by, x[c], y[c], ix, iy) == 0:
+            return base, tests  # i on the line of the first segment
+        lo = base + 1
+        hi = qrun
+        a = hul[qrun]
+        tests += 1
+        if orient_xy(bx, by, x[a], y[a], ix, iy) > 0:
+            lo = qrun
+        while hi - lo > 1:
+            mid = (lo + hi) >> 1
+            a = hul[mid]
+            tests += 1
+            if orient_xy(bx, by, x[a], y[a], ix, iy) > 0:
+                lo = mid
+            else:
+                hi = mid
+        ps = lo
+        tests += 1
+        if _right(x, y, hul, ps, ix, iy):
+            # the segments of base .. ps that see i end that stretch
+            lo = base + 1
+            hi = ps
+            while hi - lo > 1:
+                mid = (lo + hi) >> 1
+                tests += 1
+                if _right(x, y, hul, mid, ix, iy):
+                    hi = mid
+                else:
+                    lo = mid
+            q = lo
+        elif ps == qrun:
+            q = qrun  # i strictly outside the chord of the whole run
+        else:
+            tests += 1
+            if _right(x, y, hul, ps + 1, ix, iy):
+                q = ps
+            else:
+                # i is in the closed triangle hul[base], hul[ps], hul[ps + 1],
+                # so in the convex polygon run + chord: no segment sees it
+                q = qrun
     else:
         lo = prev
         hi = found
@@ -211,15 +295,39 @@ def _gallop(x, y, hul, conv, nb, base, top, i):
     tests += 1
     if s == 0:
         return base, tests
-    tests += 4
-    if _one_side(x, y, hul, base, q, h, i, s):
-        return q, tests
-    lo = base
-    hi = q
+    r, tr = _last_on_side(x, y, hul, base, q, h, i, s)
+    return r, tests + tr
+
+
+@jit
+def _straight(x, y, hul, conv, base, top, i):
+    """The last position ``q`` (``base < q <= top``) such that ``i`` lies on
+    the ray from ``hul[base]`` through ``hul[base + 1]``, at or beyond every
+    vertex of ``hul[base + 1 .. q]``, given that it does for ``base + 1``:
+    Fig. 9 then pushes all of them as case A with ``tv == 0`` and no other
+    test.  In a convex run the vertices on that line, and among them those
+    before ``i``, are a prefix (a binary search).  Returns ``(q, predicate
+    evaluations)``."""
+    if _conv_at(x, y, hul, conv, base + 2) > base:
+        return base + 1, 0  # the run through base + 1 has one segment
+    qrun = _run_end(x, y, hul, conv, base, top)
+    j = hul[base]
+    v = hul[base + 1]
+    jx = x[j]
+    jy = y[j]
+    vx = x[v]
+    vy = y[v]
+    ix = x[i]
+    iy = y[i]
+    lo = base + 1
+    hi = qrun + 1
+    tests = 0
     while hi - lo > 1:
         mid = (lo + hi) >> 1
-        tests += 4
-        if _one_side(x, y, hul, base, mid, h, i, s):
+        a = hul[mid]
+        tests += 1
+        if (orient_xy(jx, jy, vx, vy, x[a], y[a]) == 0
+                and dot_xy(jx, jy, vx, vy, x[a], y[a], ix, iy) >= 0):
             lo = mid
         else:
             hi = mid
@@ -446,8 +554,15 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
                         clock += 1
                         nlog = _log_write(wt, wp, nlog, clock, top)
                     continue
-            # Case A: extend the path through v, the chain's next entry.
-            sp += 1
+            # Case A: extend the path through v, the chain's next entry (and
+            # through the rest of the straight stretch when i is on its ray:
+            # every step there is case A with tv == 0, without tests).
+            if tv == 0 and et - sp >= jump_min:
+                q, tq = _straight(x, y, hul, conv, sp, et, i)
+                tests += tq
+                sp = q
+            else:
+                sp += 1
             pushes += 1
         # Push i at sp + 1 as the most-CW element of the top's list: the
         # chain now ends at i; the one it replaces is saved for a restore.
