@@ -257,3 +257,47 @@ def test_straight_stretch(seed):
                 break
         q, _ = _straight(x, y, hul, conv, base, n, i)
         assert q == want
+
+
+@pytest.mark.parametrize("seed", range(30))
+def test_gallop_with_i_behind_on_the_first_line(seed):
+    """``i`` on the line of the ghost's first segment, behind its start: no
+    segment of the straight stretch sees ``i`` (the paper's turn is +1
+    there), and the jump reaches the stretch's end unless case B or C cuts
+    it; on the ray beyond the stretch it stops before the first turn."""
+    R = random.Random(seed)
+    step = (R.randint(1, 4), R.randint(-3, 3))
+    k = R.randint(3, 12)
+    line = [(step[0] * t, step[1] * t) for t in range(k)]
+    d = step
+    p = line[-1]
+    tail = []
+    for _ in range(R.randint(1, 6)):
+        d = (d[0] - d[1] // 2 - 1 if d[1] >= 0 else d[0] - d[1] // 2, d[1] + max(1, abs(d[0]) // 2))
+        p = (p[0] + d[0], p[1] + d[1])
+        tail.append(p)
+    chain = line + tail
+    while not is_run(chain):
+        chain.pop()
+    n = len(chain)
+    x, y, hul, conv = arrays(chain, [(0, 0), (0, 0)])
+    h, i = n, n + 1
+    nb = np.zeros(hul.shape[0], np.int64)
+    base = 1
+    for t in range(1, 6):
+        x[i], y[i] = -step[0] * t, -step[1] * t
+        x[h], y[h] = x[i] + R.randint(-9, 9), y[i] + R.randint(1, 9)  # line (i-1, i) crosses L at i
+        q, _ = _gallop(x, y, hul, conv, nb, base, n, i)
+        a, b = (int(x[h]), int(y[h])), (int(x[i]), int(y[i]))
+        s = orient(a, b, chain[0])
+        want = base
+        for pp in range(base + 1, min(k, n) + 1):
+            if s * orient(a, b, chain[pp - 1]) <= 0:
+                break
+            want = pp
+        assert q == want
+        # on the ray beyond the stretch: never past the first segment that
+        # turns off it (that one sees i on its right)
+        x[i], y[i] = step[0] * (k + t), step[1] * (k + t)
+        q, _ = _gallop(x, y, hul, conv, nb, base, n, i)
+        assert q <= min(k, n)

@@ -226,7 +226,25 @@ def _gallop(x, y, hul, conv, nb, base, top, i):
         c = hul[base + 1]
         tests += 1
         if orient_xy(bx, by, x[c], y[c], ix, iy) == 0:
-            return base, tests  # i on the line of the first segment
+            # i on the line of the first segment: beyond hul[base + 1] the
+            # single step takes the straight stretch (_straight); behind it
+            # no segment of the stretch on that line sees i (tv > 0 there),
+            # and the walk is certified to the stretch's end (a prefix of
+            # the run), then cut for cases B and C as below
+            tests += 1
+            if dot_xy(bx, by, x[c], y[c], x[c], y[c], ix, iy) >= 0:
+                return base, tests
+            lo = base + 1
+            hi = qrun + 1
+            while hi - lo > 1:
+                mid = (lo + hi) >> 1
+                a = hul[mid]
+                tests += 1
+                if orient_xy(bx, by, x[c], y[c], x[a], y[a]) == 0:
+                    lo = mid
+                else:
+                    hi = mid
+            return _cut(x, y, hul, nb, base, lo, i, tests)
         lo = base + 1
         hi = qrun
         a = hul[qrun]
@@ -276,6 +294,17 @@ def _gallop(x, y, hul, conv, nb, base, top, i):
             else:
                 lo = mid
         q = lo
+    return _cut(x, y, hul, nb, base, q, i, tests)
+
+
+@jit
+def _cut(x, y, hul, nb, base, q, i, tests):
+    """Cut the stretch ``base + 1 .. q``, which no segment of sees ``i`` on
+    its right, before its first concave entry (case B) and before its first
+    vertex not strictly on the side of ``hul[base]`` of the line
+    ``(i - 1, i)`` (case C).  Returns ``(q, predicate evaluations)``."""
+    ix = x[i]
+    iy = y[i]
     # case B: no concave entry in base + 1 .. q
     if nb[q] != nb[base]:
         lo = base
