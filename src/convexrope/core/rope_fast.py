@@ -10,7 +10,8 @@ left or goes straight at every vertex, by less than pi in total.
   right of the line of the top path segment.  Inside a convex run the
   segments that see ``i`` strictly on their right are consecutive (Lemma 1
   in ``docs/algorithm.md``), so the pops inside one run are found by a
-  binary search.
+  binary search; one vertex's pops turn by less than pi, so they meet at
+  most two runs (Lemma 4).
 * **Re-pushing (Fig. 9 case A).**  Every vertex is pushed as ``i`` once,
   on top of its source; case A only pushes the most-CW element of the top's
   list, pushed there before.  So the stack is always a path from vertex 0 in
