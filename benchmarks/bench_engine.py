@@ -114,15 +114,17 @@ def family_rows(name, make, sizes, budget, paper_max, log, cprog=None):
     for n in sizes:
         P = make(n)
         n = len(P)
-        t_f, _ = B.best_of(lambda P=P: convexrope.ropes(P), budget, kmin=1, kmax=10)
+        # at least 3 runs each: a single run of a large polygon pays for
+        # its first page faults (about 2 ms per fresh MB here) and the noise
+        t_f, _ = B.best_of(lambda P=P: convexrope.ropes(P), budget, kmin=3, kmax=10)
         t_nv, _ = B.best_of(lambda P=P: convexrope.ropes(P, validate=False), budget,
-                            kmin=1, kmax=10)
+                            kmin=3, kmax=10)
         t_p = None
         if n <= paper_max:
             t_p, _ = B.best_of(lambda P=P: convexrope.ropes(P, validate=False, engine="paper"),
-                               budget, kmin=1, kmax=5)
-        t_s, _ = B.best_of(lambda P=P: B.shapely_hull(P), budget, kmin=2, kmax=20)
-        t_m, _ = B.best_of(lambda P=P: B.melkman_hull(P), budget, kmin=2, kmax=20)
+                               budget, kmin=2, kmax=5)
+        t_s, _ = B.best_of(lambda P=P: B.shapely_hull(P), budget, kmin=3, kmax=20)
+        t_m, _ = B.best_of(lambda P=P: B.melkman_hull(P), budget, kmin=3, kmax=20)
         r = convexrope.ropes(P)
         t0 = time.perf_counter()
         check_ropes(r, full=True)
@@ -215,7 +217,8 @@ def main(argv=None):
         lines += ["### first `convexrope ropes examples/yoke.xy`", "",
                   B.table(["numba cache", "process wall s"],
                           [[k, f"{v:.2f}"] for k, v in first_start()]), ""]
-    lines += ["Times are best of k (k adaptive, budget 0.5 s), JIT warm; `exp.` is the "
+    lines += ["Times are best of k (k adaptive, budget 0.5 s, at least 3 runs; 2 for the "
+              "paper engine), JIT warm; `exp.` is the "
               "log-log growth exponent against the previous size.  The paper engine is "
               "timed only up to the size where its quadratic cases stay short.  Bytes per "
               "vertex: the result's resident memory right after `ropes(P)` (derived arrays "
