@@ -17,7 +17,7 @@ import random
 import numpy as np
 import pytest
 
-from convexrope.core.rope_fast import _conv_at, _gallop, _last_on_side, _right, _straight
+from convexrope.core._runs import _conv_at, _gallop, _last_on_side, _right, _straight
 
 
 def orient(a, b, c):
