@@ -68,6 +68,23 @@ def _right(x, y, hul, p, ix, iy):
 
 
 @jit
+def _first_right(x, y, hul, lo, hi, ix, iy):
+    """The first position in ``lo + 1 .. hi`` whose segment has ``i`` strictly
+    on its right, given that ``lo``'s does not and ``hi``'s does, in a
+    stretch where those segments are consecutive (Lemma 1): a binary search.
+    Returns ``(position, predicate evaluations)``."""
+    tests = 0
+    while hi - lo > 1:
+        mid = (lo + hi) >> 1
+        tests += 1
+        if _right(x, y, hul, mid, ix, iy):
+            hi = mid
+        else:
+            lo = mid
+    return hi, tests
+
+
+@jit
 def _side(x, y, h, i, v, s):
     """``s`` times the side of vertex ``v`` of the line ``(h, i)``."""
     return s * orient_xy(x[h], y[h], x[i], y[i], x[v], y[v])
@@ -231,16 +248,9 @@ def _gallop(x, y, hul, conv, nb, base, top, i):
         tests += 1
         if _right(x, y, hul, ps, ix, iy):
             # the segments of base .. ps that see i end that stretch
-            lo = base + 1
-            hi = ps
-            while hi - lo > 1:
-                mid = (lo + hi) >> 1
-                tests += 1
-                if _right(x, y, hul, mid, ix, iy):
-                    hi = mid
-                else:
-                    lo = mid
-            q = lo
+            f, tf = _first_right(x, y, hul, base + 1, ps, ix, iy)
+            tests += tf
+            q = f - 1
         elif ps == qrun:
             q = qrun  # i strictly outside the chord of the whole run
         else:
@@ -252,16 +262,9 @@ def _gallop(x, y, hul, conv, nb, base, top, i):
                 # so in the convex polygon run + chord: no segment sees it
                 q = qrun
     else:
-        lo = prev
-        hi = found
-        while hi - lo > 1:
-            mid = (lo + hi) >> 1
-            tests += 1
-            if _right(x, y, hul, mid, ix, iy):
-                hi = mid
-            else:
-                lo = mid
-        q = lo
+        f, tf = _first_right(x, y, hul, prev, found, ix, iy)
+        tests += tf
+        q = f - 1
     return _cut(x, y, hul, nb, base, q, i, tests)
 
 

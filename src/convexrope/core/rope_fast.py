@@ -48,7 +48,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..config import jit
-from ._runs import _conv_at, _gallop, _right, _straight
+from ._runs import _conv_at, _first_right, _gallop, _right, _straight
 from .rope_pass import STAT_PATCHES, STAT_PUSHES, STAT_TESTS, STAT_TURNS, _add_turn, _turn
 from .rope_pass import _line_meets_segment as _xs
 
@@ -190,15 +190,9 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
                 if _right(x, y, hul, lo, ix, iy):
                     sp = lo - 1
                 else:
-                    hi = sp
-                    while hi - lo > 1:
-                        mid = (lo + hi) >> 1
-                        tests += 1
-                        if _right(x, y, hul, mid, ix, iy):
-                            hi = mid
-                        else:
-                            lo = mid
-                    sp = hi - 1
+                    f, tf = _first_right(x, y, hul, lo, sp, ix, iy)
+                    tests += tf
+                    sp = f - 1
             else:
                 sp -= 1
         # Patch up the convex path (Fig. 9), then push i.  The most-CW
