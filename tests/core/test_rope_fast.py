@@ -1,12 +1,14 @@
 """The searches of the fast rope pass against brute force (``docs/algorithm.md``).
 
 :mod:`convexrope.core.rope_fast` jumps over stretches of the stack only where
-two lemmas about *convex runs* (paths turning left or straight on at every
-vertex, by less than pi in all) certify the paper pass's decisions.  Here the
-run starts, both lemmas and the soundness of the galloping search are
-checked against exact integer brute force on random runs, chains that are
-not runs and random query points, lines and case-B marks.  The whole pass
-is compared with the paper's in ``test_engines.py``.
+lemmas about *convex runs* (paths turning left or straight on at every
+vertex, by less than pi in all) certify the paper pass's decisions; the
+searches are in :mod:`convexrope.core._runs`.  Here the run starts, the
+lemmas, the soundness and the reach of the galloping search (the fan
+search of Lemma 3 included) and the straight stretches are checked
+against exact integer brute force on random runs, chains that are not runs
+and random query points, lines and case-B marks.  The whole pass is
+compared with the paper's in ``test_engines.py``.
 """
 
 from __future__ import annotations
