@@ -226,6 +226,11 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
             if tv < 0:
                 break
             if tv > 0:
+                # Fig. 9 cases C and B and the cut of the record of sources,
+                # exactly as in rope_pass and repeated inline: as helpers
+                # shared by both passes they made the paper's pass 1.3-1.5x
+                # slower on combs (paired runs; see rope_pass's note on
+                # helpers that take arrays)
                 tests += 1
                 xs = _xs(vx, vy, jx, jy, x[i - 1], y[i - 1], ix, iy)
                 rm = False
