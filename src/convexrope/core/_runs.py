@@ -174,6 +174,35 @@ def _run_end(x, y, hul, conv, base, top):
 
 
 @jit
+def _line_end(x, y, hul, base, qrun, ix, iy, before_i):
+    """The last position ``q`` in ``base + 1 .. qrun`` (the convex run
+    through segment ``base + 1``) such that every vertex of
+    ``hul[base + 1 .. q]`` lies on the line of that segment and, with
+    ``before_i``, not beyond the point ``i`` along it.  In a convex run the
+    vertices on that line, and among them those before ``i``, are a prefix
+    (a binary search).  Returns ``(q, predicate evaluations)``."""
+    j = hul[base]
+    v = hul[base + 1]
+    jx = x[j]
+    jy = y[j]
+    vx = x[v]
+    vy = y[v]
+    lo = base + 1
+    hi = qrun + 1
+    tests = 0
+    while hi - lo > 1:
+        mid = (lo + hi) >> 1
+        a = hul[mid]
+        tests += 1
+        if orient_xy(jx, jy, vx, vy, x[a], y[a]) == 0 and (
+                not before_i or dot_xy(jx, jy, vx, vy, x[a], y[a], ix, iy) >= 0):
+            lo = mid
+        else:
+            hi = mid
+    return lo, tests
+
+
+@jit
 def _gallop(x, y, hul, conv, nb, base, top, i):
     """The last ghost position ``q`` (``base <= q <= top``) up to which Fig. 9
     case A provably pushes every ghost entry for vertex ``i``; ``base`` when
@@ -219,17 +248,8 @@ def _gallop(x, y, hul, conv, nb, base, top, i):
             tests += 1
             if dot_xy(bx, by, x[c], y[c], x[c], y[c], ix, iy) >= 0:
                 return base, tests
-            lo = base + 1
-            hi = qrun + 1
-            while hi - lo > 1:
-                mid = (lo + hi) >> 1
-                a = hul[mid]
-                tests += 1
-                if orient_xy(bx, by, x[c], y[c], x[a], y[a]) == 0:
-                    lo = mid
-                else:
-                    hi = mid
-            return _cut(x, y, hul, nb, base, lo, i, tests)
+            q, tl = _line_end(x, y, hul, base, qrun, ix, iy, False)
+            return _cut(x, y, hul, nb, base, q, i, tests + tl)
         lo = base + 1
         hi = qrun
         a = hul[qrun]
@@ -305,30 +325,8 @@ def _straight(x, y, hul, conv, base, top, i):
     the ray from ``hul[base]`` through ``hul[base + 1]``, at or beyond every
     vertex of ``hul[base + 1 .. q]``, given that it does for ``base + 1``:
     Fig. 9 then pushes all of them as case A with ``tv == 0`` and no other
-    test.  In a convex run the vertices on that line, and among them those
-    before ``i``, are a prefix (a binary search).  Returns ``(q, predicate
-    evaluations)``."""
+    test (:func:`_line_end`).  Returns ``(q, predicate evaluations)``."""
     if _conv_at(x, y, hul, conv, base + 2) > base:
         return base + 1, 0  # the run through base + 1 has one segment
     qrun = _run_end(x, y, hul, conv, base, top)
-    j = hul[base]
-    v = hul[base + 1]
-    jx = x[j]
-    jy = y[j]
-    vx = x[v]
-    vy = y[v]
-    ix = x[i]
-    iy = y[i]
-    lo = base + 1
-    hi = qrun + 1
-    tests = 0
-    while hi - lo > 1:
-        mid = (lo + hi) >> 1
-        a = hul[mid]
-        tests += 1
-        if (orient_xy(jx, jy, vx, vy, x[a], y[a]) == 0
-                and dot_xy(jx, jy, vx, vy, x[a], y[a], ix, iy) >= 0):
-            lo = mid
-        else:
-            hi = mid
-    return lo, tests
+    return _line_end(x, y, hul, base, qrun, x[i], y[i], True)
