@@ -29,7 +29,13 @@ from results import ropes_differences
 import convexrope
 from convexrope.core import raycast
 from convexrope.core.rope_fast import JUMP_MIN, _log_write, _written_since, rope_pass_fast
-from convexrope.core.rope_pass import N_STATS, STAT_PATCHES, STAT_PUSHES, rope_pass
+from convexrope.core.rope_pass import (
+    N_STATS,
+    STAT_PATCHES,
+    STAT_PUSHES,
+    STAT_RESTORED,
+    rope_pass,
+)
 from convexrope.core.validate import prepare
 from convexrope.testing import check_ropes
 
@@ -126,17 +132,22 @@ def test_unknown_engine_is_refused():
 
 def pass_differences(pts, jump_mins=(2, 3, JUMP_MIN)) -> list[str]:
     """Where the fast rope pass differs from the paper's (sources with the
-    killed records, hull stack) in either sense, for each jump threshold."""
+    killed records, hull stack) in either sense, for each jump threshold,
+    or breaks the bound on restores: at most 2n positions rewritten per
+    pass (``docs/algorithm.md``, "Restores cost O(n)")."""
     prep = prepare(pts, validate=False)
     out = []
     for sense, x, y in (("ccw", prep.x, prep.y), ("cw", prep.xq, prep.yq)):
         src, hull = rope_pass(x, y, np.zeros(N_STATS, np.int64))
         for jm in jump_mins:
-            src2, hull2 = rope_pass_fast(x, y, np.zeros(N_STATS, np.int64), jm)
+            st_ = np.zeros(N_STATS, np.int64)
+            src2, hull2 = rope_pass_fast(x, y, st_, jm)
             if not np.array_equal(src, src2):
                 out.append(f"{sense} source, jump_min={jm}")
             if not np.array_equal(hull, hull2):
                 out.append(f"{sense} hull, jump_min={jm}")
+            if st_[STAT_RESTORED] > 2 * prep.n:
+                out.append(f"{sense} restored {st_[STAT_RESTORED]} > 2n, jump_min={jm}")
     return out
 
 
@@ -237,6 +248,29 @@ def test_restored_chains_on_filleted_combs(m):
         for jm in (2, JUMP_MIN):
             src2, hull2 = rope_pass_fast(x, y, np.zeros(N_STATS, np.int64), jm)
             assert np.array_equal(src, src2) and np.array_equal(hull, hull2)
+
+
+@pytest.mark.parametrize(
+    "name, pts",
+    [
+        ("filleted 40", G.filleted_comb(400, 800, 40)),
+        ("filleted 100", G.filleted_comb(200, 400, 100)),
+        ("blunt tips", G.c_comb(300, 600, tips=5)),
+        ("overhang", G.c_comb(300, 600, overhang=True)),
+    ],
+)
+def test_restores_rewrite_at_most_2n_positions(name, pts):
+    """The bound proven in docs/algorithm.md: every rewritten position is
+    charged to a push of a new vertex or to the last restore of a vertex
+    before it leaves the tree for good.  Restoring the whole saved chain
+    instead of the positions written since breaks it on every one of these
+    (3.4-46 per vertex; measured 0.02-0.93 here)."""
+    prep = prepare(pts, validate=False)
+    for x, y in ((prep.x, prep.y), (prep.xq, prep.yq)):
+        for jm in (2, JUMP_MIN):
+            st_ = np.zeros(N_STATS, np.int64)
+            rope_pass_fast(x, y, st_, jm)
+            assert st_[STAT_RESTORED] <= 2 * prep.n, name
 
 
 @pytest.mark.parametrize("m", [40, 100])

@@ -17,7 +17,7 @@ Sense = Literal["ccw", "cw"]
 
 #: Names of the work counters of one pass, in the order of the kernels'
 #: ``stats`` array (:data:`convexrope.core.rope_pass.STAT_TURNS` ...).
-STAT_NAMES = ("turns", "tests", "pushes", "patches", "pocket_edges")
+STAT_NAMES = ("turns", "tests", "pushes", "patches", "pocket_edges", "restored")
 
 
 class Shadow(NamedTuple):
@@ -110,8 +110,11 @@ class Ropes:  # noqa: PLR0904
         (calls of the paper's CCW function; the paper reports about 8n),
         ``tests`` (the other exact predicates of the patch loop, Fig. 9
         case C), ``pushes`` (stack
-        pushes), ``patches`` (path-patching iterations, Fig. 9) and
-        ``pocket_edges`` (edges examined by the shadow ray shooting).
+        pushes), ``patches`` (path-patching iterations, Fig. 9),
+        ``pocket_edges`` (edges examined by the shadow ray shooting) and
+        ``restored`` (stack positions the fast pass rewrote when restoring
+        a replaced chain: at most 2n per pass, ``docs/algorithm.md``; 0
+        for ``engine="paper"``).
     holes_ignored : int
         Interior rings of a shapely Polygon input; holes cannot change what
         is visible or reachable from outside, so they are ignored.

@@ -30,7 +30,8 @@ left or goes straight at every vertex, by less than pi in total.
   was linked after it) from the top's list again (blunt comb tips, filleted
   teeth).  Then the positions written since are rewritten from the list
   heads, found from a log of writes in O(log n): the array holds the whole
-  chain again, so no ghost is ever lost.
+  chain again, so no ghost is ever lost.  All restores of a pass rewrite
+  at most 2n positions (``docs/algorithm.md``, "Restores cost O(n)").
 
 Whatever cannot be certified is walked one step at a time as the paper
 does, so the result is the paper pass's result on every polygon; only the
@@ -49,7 +50,15 @@ import numpy as np
 
 from ..config import jit
 from ._runs import _conv_at, _first_right, _gallop, _right, _straight
-from .rope_pass import STAT_PATCHES, STAT_PUSHES, STAT_TESTS, STAT_TURNS, _add_turn, _turn
+from .rope_pass import (
+    STAT_PATCHES,
+    STAT_PUSHES,
+    STAT_RESTORED,
+    STAT_TESTS,
+    STAT_TURNS,
+    _add_turn,
+    _turn,
+)
 from .rope_pass import _line_meets_segment as _xs
 
 #: shortest ghost worth a galloping search and shortest run worth a binary
@@ -148,6 +157,7 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
     tests = 0
     pushes = 2
     patches = 0
+    restored = 0
 
     # Sec. V step 2: initialize.
     hul[0] = -1
@@ -273,6 +283,7 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
                     if top > sp:
                         turns += 2 * (top - sp)
                         pushes += top - sp
+                        restored += top - sp
                         clock += 1
                         nlog = _log_write(wt, wp, nlog, clock, top)
                     continue
@@ -317,4 +328,5 @@ def rope_pass_fast(x, y, stats, jump_min=JUMP_MIN):
     stats[STAT_TESTS] += tests
     stats[STAT_PUSHES] += pushes
     stats[STAT_PATCHES] += patches
+    stats[STAT_RESTORED] += restored
     return source, hul[1:sp].copy()

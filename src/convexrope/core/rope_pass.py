@@ -41,7 +41,8 @@ STAT_TESTS = 1  # other exact predicate evaluations (patching, shadows)
 STAT_PUSHES = 2  # stack pushes
 STAT_PATCHES = 3  # iterations of the path-patching loop (Fig. 9)
 STAT_POCKET = 4  # edges examined by the shadow ray shooting
-N_STATS = 5
+STAT_RESTORED = 5  # positions rewritten by chain restores (fast pass; <= 2n)
+N_STATS = 6
 
 # Helpers take coordinates, not arrays: numba compiles small helpers that
 # take arrays into markedly slower loops (measured 3-4x).
