@@ -21,7 +21,7 @@ from .result import STAT_NAMES, Ropes, _ro
 from .rope_fast import rope_pass_fast
 from .rope_pass import N_STATS, rope_pass
 from .shooting import shoot_all
-from .validate import Prepared, _intersection_message, prepare, simplicity_fault
+from .validate import Prepared, _intersection_message, prepare, simplicity_fault, star_simple
 
 #: The engines :func:`ropes` offers.
 ENGINES = ("fast", "paper")
@@ -42,8 +42,10 @@ def ropes(vertices, *, validate: bool = True, engine: str = "fast") -> Ropes:
         Polygon only the exterior ring is used (holes cannot affect external
         visibility; their number is kept in ``holes_ignored``).
     validate : bool, default True
-        Check that the ring is simple (exact, O(n log n)).  With ``False``
-        that sweep is skipped (for trusted input); coercion, finiteness,
+        Check that the ring is simple (exact: O(n) for a star-shaped ring,
+        O(n log n) otherwise).  With ``False`` the O(n log n) sweep is
+        skipped (for trusted input; a star-shaped ring is still proven
+        simple in O(n) and needs nothing more); coercion, finiteness,
         repeated vertices and orientation are always checked, and the result
         is certified by cheaper necessary conditions (the boundary winds
         once, the hull is the vertices' convex hull;
@@ -100,12 +102,17 @@ def ropes(vertices, *, validate: bool = True, engine: str = "fast") -> Ropes:
             result = None
         fault = fut.result()
     else:
+        # without the sweep, a ring proven simple in O(n) by being star-shaped
+        # needs none of the cheaper necessary conditions either
+        proven = False
         if validate:
             fault = simplicity_fault(prep)
+        else:
+            proven = star_simple(prep)
         result = None
         if fault is None:
             try:
-                result = _analyse(prep, certify=not validate, engine=engine)
+                result = _analyse(prep, certify=not (validate or proven), engine=engine)
             except InvalidPolygonError:
                 raise
             except ValueError as exc:  # raised by the kernels on non-simple input

@@ -28,7 +28,7 @@ from ..config import MIN_RELATIVE_MAGNITUDE, kernel
 from ..errors import InvalidPolygonError
 from ._assemble import build_internal, scan_input
 from .predicates import orient_xy
-from .simple import find_intersection_ordered, lex_order
+from .simple import find_intersection_ordered, lex_order, star_certificate
 
 
 @dataclass(frozen=True)
@@ -202,8 +202,22 @@ def prepare(vertices, validate: bool = True) -> Prepared:
     return prep
 
 
+def star_simple(prep: Prepared) -> bool:
+    """Whether the ring is proven simple in O(n) by being star-shaped
+    (:func:`~convexrope.core.simple.star_certificate`); False proves
+    nothing."""
+    n = prep.n
+    return bool(kernel(star_certificate, n)(prep.x[:n], prep.y[:n]))
+
+
 def simplicity_fault(prep: Prepared):
-    """Run the exact simplicity sweep; the two offending caller edges or None."""
+    """The two offending caller edges, or None when the ring is simple.
+
+    A ring that is star-shaped from its centroid is certified in O(n)
+    (:func:`~convexrope.core.simple.star_certificate`); any other runs the
+    exact O(n log n) sweep, which also names the edges."""
+    if star_simple(prep):
+        return None
     n = prep.n
     x, y = prep.x[:n], prep.y[:n]
     a, b = kernel(find_intersection_ordered, n)(x, y, lex_order(x, y))
