@@ -107,12 +107,14 @@ def ropes(vertices, *, validate: bool = True, engine: str = "fast") -> Ropes:
         proven = False
         if validate:
             fault = simplicity_fault(prep)
+        elif prep.n >= PARALLEL_MIN_N:
+            proven = _Beside(star_simple, prep)  # on a thread beside the passes
         else:
             proven = star_simple(prep)
         result = None
         if fault is None:
             try:
-                result = _analyse(prep, certify=not (validate or proven), engine=engine)
+                result = _analyse(prep, certify=not validate, proven=proven, engine=engine)
             except InvalidPolygonError:
                 raise
             except ValueError as exc:  # raised by the kernels on non-simple input
@@ -171,10 +173,12 @@ def _pair(f, args_a, args_b, threads):
 
 
 def _analyse(prep: Prepared, threads: bool | None = None, certify: bool = False,
-             engine: str = "fast") -> Ropes:
+             engine: str = "fast", proven=False) -> Ropes:
     """The passes on a prepared polygon.  With ``certify`` (the ring was not
     swept for simplicity) the rope pass's hull and the boundary's winding are
-    checked first (:mod:`convexrope.core.consistency`)."""
+    checked first (:mod:`convexrope.core.consistency`), unless ``proven``
+    (a bool, or a :class:`_Beside` call that gives one) says the ring was
+    proven simple meanwhile."""
     n = prep.n
     order = prep.order
     if threads is None:
@@ -190,7 +194,9 @@ def _analyse(prep: Prepared, threads: bool | None = None, certify: bool = False,
         (prep.x, prep.y, st_ccw), (prep.xq, prep.yq, st_cw), threads
     )
     corner = kernel(A.hull_corners, n)(prep.x, prep.y, hull_p)
-    if certify:
+    if isinstance(proven, _Beside):
+        proven = proven.result()
+    if certify and not proven:
         why = ring_fault(prep.x, prep.y, hull_p[corner], order)
         if why is not None:
             raise InvalidPolygonError(
