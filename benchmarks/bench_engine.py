@@ -98,6 +98,28 @@ def growth(rows, col):
     return out
 
 
+def swirled(P: np.ndarray, turn: float = 2.0) -> np.ndarray:
+    """``P`` turned about the origin by ``turn`` radians per unit of radius:
+    a continuous bijection of the plane, so a dense simple polygon stays
+    simple (checked by the caller), but a star-shaped one is no longer
+    star-shaped and takes the O(n log n) sweep instead of the O(n)
+    certificate."""
+    r = np.hypot(P[:, 0], P[:, 1])
+    c = np.cos(turn * r)
+    s = np.sin(turn * r)
+    return np.column_stack([c * P[:, 0] - s * P[:, 1], s * P[:, 0] + c * P[:, 1]])
+
+
+def swirled_coastline(n, rng):
+    """A coastline-like polygon of ``n`` radii, swirled; drawn again in the
+    rare case the swirl made it not simple."""
+    for _ in range(20):
+        P = swirled(coastline(n, 0, rng))
+        if B.is_simple(P):
+            return P
+    raise RuntimeError("no simple swirled coastline")
+
+
 def int_star(n, rng):
     """A random star with integer coordinates (|x|, |y| < 2**28; the seed's
     C code reads integers), drawn again in the rare case rounding made it
@@ -199,6 +221,9 @@ def main(argv=None):
         ("coastline-like, not densified",
          lambda n: coastline(n, 0, np.random.default_rng(8)),
          [2**14, 2**17] if args.quick else [2**14, 2**17, 2**20], 10**6),
+        ("coastline-like, swirled (not star-shaped: simplicity by the sweep)",
+         lambda n: swirled_coastline(n, np.random.default_rng(9)),
+         [2**15] if args.quick else [2**15, 2**17, 2**20], 10**6),
         ("comb of Fig. 10", comb,
          [3_000, 10_000] if args.quick else [10_000, 100_000, 1_000_000], 10_000),
         ("comb of Fig. 10 with filleted U-shaped teeth of 40 vertices",

@@ -416,6 +416,22 @@ def test_star_certificate_on_stars(n):
         assert not star_certificate(x[::-1].copy(), y[::-1].copy())
 
 
+def test_star_certificate_on_densified_coastlines():
+    """Densified edges repeat each line many times: the certificate holds
+    (the linear program allows for rounding, else it re-solves at copies
+    of a line: 13 and 33n evaluations on a 1M-vertex coastline, over its
+    budget)."""
+    import random
+
+    import polygons as G
+
+    for base, dens in ((1 << 12, 6), (1 << 14, 2)):
+        pts = np.asarray(G.radial_coastline(random.Random(base), base, dens))
+        x = np.ascontiguousarray(pts[:, 0])
+        y = np.ascontiguousarray(pts[:, 1])
+        assert star_certificate(x, y)
+
+
 @pytest.mark.parametrize("turns", [2, 3])
 def test_star_certificate_refuses_a_ring_that_winds_twice(turns):
     """Every vertex is strictly counterclockwise of the last around the

@@ -180,7 +180,11 @@ def _kernel_lp(x, y, blocks, dx, dy, box, budget):
         ay = y[k]
         ux = x[k1] - ax
         uy = y[k1] - ay
-        if ux * (cy - ay) - uy * (cx - ax) >= 0.0:
+        # violated beyond rounding (collinear runs, e.g. densified edges,
+        # would otherwise re-solve the program at every copy of a line)
+        wx = cx - ax
+        wy = cy - ay
+        if ux * wy - uy * wx >= -1e-14 * (abs(ux) + abs(uy)) * (abs(wx) + abs(wy)):
             continue
         # the optimum moves onto this edge's line a + t u (Seidel's step):
         # a one-dimensional program over the box and the edges before it
