@@ -14,12 +14,16 @@ result's resident bytes per vertex (tracemalloc, right after the call); and
 ``check_ropes(r, full=True)``.  ``--cold`` adds the first ``convexrope
 ropes`` command on an empty numba cache and on the warm one.
 
-Families: random star and dense wiggly (``bench_ropes.py``); a fractal
-coastline-like polygon (random midpoint displacement of the radius over the
-angle, star-shaped about the origin so simple by construction, then
-densified x1..x16 by inserting edge midpoints: collinear runs); the comb of
-Fig. 10 (``bench_ropes.comb``, teeth n/4, facets n/2), and the same with
-filleted U-shaped teeth of 40 vertices (``bench_ropes.filleted_comb``).
+Families: random star (integer coordinates for the seed's C code, which
+rounding leaves not star-shaped, and float coordinates, star-shaped) and
+dense wiggly (``bench_ropes.py``); a fractal coastline-like polygon (random
+midpoint displacement of the radius over the angle, star-shaped about the
+origin so simple by construction, then densified x1..x16 by inserting edge
+midpoints: collinear runs), and the same swirled about the origin (not
+star-shaped); the comb of Fig. 10 (``bench_ropes.comb``, teeth n/4, facets
+n/2), and the same with filleted U-shaped teeth of 40 vertices
+(``bench_ropes.filleted_comb``).  Star-shaped rings are proven simple in
+O(n) (``core.simple.star_certificate``), the others by the O(n log n) sweep.
 """
 
 from __future__ import annotations
@@ -214,6 +218,8 @@ def main(argv=None):
     fams = [
         ("random star, integer coordinates (with the seed's C code)",
          lambda n: int_star(n, rng), big, 10**6),
+        ("random star, float coordinates (star-shaped: simplicity by the O(n) certificate)",
+         lambda n: B.star(n, rng), big, 10**6),
         ("dense wiggly", lambda n: B.wiggly(n, rng), big, 10**6),
         ("coastline-like, 8,192 base vertices densified x1..x16",
          lambda n: coastline(8192, int(round(np.log2(n / 8192))), np.random.default_rng(7)),
