@@ -157,6 +157,19 @@ def _lp_edge(blocks, q, n):
 
 
 @jit
+def _slab(lo, hi, a, u, vmin, vmax):
+    """The parameters ``t`` in ``[lo, hi]`` with ``vmin <= a + t u <= vmax``
+    (one coordinate of the box); an empty interval has ``lo > hi``."""
+    if u != 0.0:
+        t1 = (vmin - a) / u
+        t2 = (vmax - a) / u
+        return max(lo, min(t1, t2)), min(hi, max(t1, t2))
+    if vmin <= a <= vmax:
+        return lo, hi
+    return np.inf, -np.inf
+
+
+@jit
 def _kernel_lp(x, y, blocks, dx, dy, box, budget):
     """Seidel's incremental 2D linear program, in floats: a point of the
     polygon's kernel (left of every edge line) that maximises ``d . c``
@@ -188,22 +201,8 @@ def _kernel_lp(x, y, blocks, dx, dy, box, budget):
             continue
         # the optimum moves onto this edge's line a + t u (Seidel's step):
         # a one-dimensional program over the box and the edges before it
-        lo = -np.inf
-        hi = np.inf
-        if ux != 0.0:
-            t1 = (xmin - ax) / ux
-            t2 = (xmax - ax) / ux
-            lo = max(lo, min(t1, t2))
-            hi = min(hi, max(t1, t2))
-        elif not (xmin <= ax <= xmax):
-            return False, cx, cy, work
-        if uy != 0.0:
-            t1 = (ymin - ay) / uy
-            t2 = (ymax - ay) / uy
-            lo = max(lo, min(t1, t2))
-            hi = min(hi, max(t1, t2))
-        elif not (ymin <= ay <= ymax):
-            return False, cx, cy, work
+        lo, hi = _slab(-np.inf, np.inf, ax, ux, xmin, xmax)
+        lo, hi = _slab(lo, hi, ay, uy, ymin, ymax)
         work += q
         if work > budget:
             return False, cx, cy, work
