@@ -23,7 +23,7 @@ midpoints: collinear runs), and the same swirled about the origin (not
 star-shaped); the comb of Fig. 10 (``bench_ropes.comb``, teeth n/4, facets
 n/2), and the same with filleted U-shaped teeth of 40 vertices
 (``bench_ropes.filleted_comb``).  Star-shaped rings are proven simple in
-O(n) (``core.simple.star_certificate``), the others by the O(n log n) sweep.
+O(n) (``core.star.star_certificate``), the others by the O(n log n) sweep.
 """
 
 from __future__ import annotations

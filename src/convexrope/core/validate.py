@@ -28,7 +28,8 @@ from ..config import MIN_RELATIVE_MAGNITUDE, kernel
 from ..errors import InvalidPolygonError
 from ._assemble import build_internal, scan_input
 from .predicates import orient_xy
-from .simple import find_intersection_ordered, lex_order, star_certificate
+from .simple import find_intersection_ordered, lex_order
+from .star import star_certificate
 
 
 @dataclass(frozen=True)
@@ -204,7 +205,7 @@ def prepare(vertices, validate: bool = True) -> Prepared:
 
 def star_simple(prep: Prepared) -> bool:
     """Whether the ring is proven simple in O(n) by being star-shaped
-    (:func:`~convexrope.core.simple.star_certificate`); False proves
+    (:func:`~convexrope.core.star.star_certificate`); False proves
     nothing."""
     n = prep.n
     return bool(kernel(star_certificate, n)(prep.x[:n], prep.y[:n]))
@@ -214,7 +215,7 @@ def simplicity_fault(prep: Prepared):
     """The two offending caller edges, or None when the ring is simple.
 
     A ring that is star-shaped from its centroid is certified in O(n)
-    (:func:`~convexrope.core.simple.star_certificate`); any other runs the
+    (:func:`~convexrope.core.star.star_certificate`); any other runs the
     exact O(n log n) sweep, which also names the edges."""
     if star_simple(prep):
         return None
