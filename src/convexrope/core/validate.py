@@ -214,7 +214,7 @@ def star_simple(prep: Prepared) -> bool:
 def simplicity_fault(prep: Prepared):
     """The two offending caller edges, or None when the ring is simple.
 
-    A ring that is star-shaped from its centroid is certified in O(n)
+    A star-shaped ring is certified in O(n)
     (:func:`~convexrope.core.star.star_certificate`); any other runs the
     exact O(n log n) sweep, which also names the edges."""
     if star_simple(prep):
