@@ -66,3 +66,18 @@ def test_star_certificate_is_refused_without_a_kernel():
     comb += [(0, 1)]
     assert run(comb) == (-1, -1)
     assert not certified(comb)
+
+
+@pytest.mark.parametrize("n", [500, 100_000])
+def test_star_certificate_on_smooth_parts(n):
+    """Regular polygons and a gear: convex or star-shaped with a fat kernel,
+    but the linear program meets their edges in angular runs (blocks of 32
+    edges taken in their order spent 13n evaluations per program on
+    circles and ran out of budget)."""
+    t = np.linspace(0.0, 2.0 * np.pi, n, endpoint=False)
+    gear = 1.0 + 0.1 * np.sign(np.sin(40.0 * t))
+    for r in (np.ones(n), gear):
+        x = np.ascontiguousarray(r * np.cos(t))
+        y = np.ascontiguousarray(r * np.sin(t))
+        assert star_certificate(x, y)
+

@@ -20,16 +20,33 @@ from ..config import jit
 from .predicates import orient_xy
 
 #: edges per block of the linear program's order (see star_certificate)
-_LP_BLOCK = 32
+_LP_BLOCK = 8
+
+#: the linear programs' directions: two opposite, then the perpendicular
+#: pair; generic, so that ties in the box are unlikely
+_DIRECTIONS = ((1.0, 0.37), (-1.0, -0.37), (-0.37, 1.0), (0.37, -1.0))
 
 
 @jit
-def _lp_edge(blocks, q, n):
+def _lp_edge(blocks, inner, q, n):
     """The ``q``-th edge of the blocked order: block ``blocks[q // B]``,
-    then consecutively inside it (the last block may be short)."""
-    b = blocks[q // _LP_BLOCK]
-    k = b * _LP_BLOCK + q % _LP_BLOCK
-    return k
+    and inside it the offset ``inner[q % B]`` (the last block may be
+    short: its missing edges are ``>= n``)."""
+    return blocks[q // _LP_BLOCK] * _LP_BLOCK + inner[q % _LP_BLOCK]
+
+
+@jit
+def _shuffled(m, st):
+    """``0 .. m-1`` in a fixed pseudo-random order (xorshift Fisher-Yates
+    from the seed ``st``)."""
+    out = np.arange(m)
+    for k in range(m - 1, 0, -1):
+        st ^= st << np.uint64(13)
+        st ^= st >> np.uint64(7)
+        st ^= st << np.uint64(17)
+        r = np.int64(st % np.uint64(k + 1))
+        out[k], out[r] = out[r], out[k]
+    return out
 
 
 @jit
@@ -46,11 +63,11 @@ def _slab(lo, hi, a, u, vmin, vmax):
 
 
 @jit
-def _kernel_lp(x, y, blocks, dx, dy, box, budget):
+def _kernel_lp(x, y, blocks, inner, dx, dy, box, budget):
     """Seidel's incremental 2D linear program, in floats: a point of the
     polygon's kernel (left of every edge line) that maximises ``d . c``
     inside ``box`` = (xmin, xmax, ymin, ymax), taking the edges in the
-    blocked order ``blocks`` (:func:`_lp_edge`).  Returns ``(ok, cx, cy,
+    blocked order ``blocks``, ``inner`` (:func:`_lp_edge`).  Returns ``(ok, cx, cy,
     work)``; ``ok`` is False when the kernel looks empty or ``budget``
     evaluations are spent.  Only a candidate: :func:`star_certificate`
     decides exactly."""
@@ -61,7 +78,7 @@ def _kernel_lp(x, y, blocks, dx, dy, box, budget):
     work = 0
     m = blocks.shape[0] * _LP_BLOCK
     for q in range(m):
-        k = _lp_edge(blocks, q, n)
+        k = _lp_edge(blocks, inner, q, n)
         if k >= n:
             continue
         k1 = k + 1 if k + 1 < n else 0
@@ -83,7 +100,7 @@ def _kernel_lp(x, y, blocks, dx, dy, box, budget):
         if work > budget:
             return False, cx, cy, work
         for r in range(q):
-            j = _lp_edge(blocks, r, n)
+            j = _lp_edge(blocks, inner, r, n)
             if j >= n:
                 continue
             j1 = j + 1 if j + 1 < n else 0
@@ -112,7 +129,7 @@ def star_certificate(x, y):
     """Whether the ring is certified simple by being star-shaped, in O(n).
 
     The ring (open: edge ``k`` joins vertex ``k`` and ``(k + 1) % n``, as in
-    :func:`find_intersection`) is certified when a point ``c`` lies strictly
+    :func:`convexrope.core.simple.find_intersection`) is certified when a point ``c`` lies strictly
     left of every edge, ``orient(c, p_k, p_{k+1}) > 0`` exactly, and the
     boundary winds around ``c`` exactly once (one edge crosses the
     half-line from ``c`` in direction +x, half-open in y, exact
@@ -126,12 +143,24 @@ def star_certificate(x, y):
     of the kernel (the intersection of the edges' left half-planes), or
     the mean of four when that midpoint fails, each
     by Seidel's linear program over the edges in a fixed pseudo-random
-    order of blocks of 32 consecutive edges (random stars: about 2n
-    constraint evaluations each, the most 4.5n), within a budget of ``16
-    n`` evaluations for all of them, so that the call stays O(n) on any
-    input.  Only the exact test above decides; ``False`` proves nothing
-    (the ring may be simple and not star-shaped, its kernel may be too thin,
-    or it may be clockwise): the shell then runs the sweep.
+    order of blocks of 8 consecutive edges, shuffled inside each block too
+    (random stars, wiggly and coastline-like polygons, circles and gears of
+    500 to 1e6 vertices: 0.5-4.5n constraint evaluations each; blocks of 32
+    in the order they come took 13n on circles), within a budget of ``32 n``
+    evaluations for all of them, so that the call stays O(n) on any input.
+    Only the exact test above decides; ``False`` proves nothing (the ring
+    may be simple and not star-shaped, its kernel may be too thin, or it may
+    be clockwise): the shell then runs the sweep.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> x = np.array([0.0, 4.0, 4.0, 2.0, 0.0])
+    >>> y = np.array([0.0, 0.0, 4.0, 1.0, 4.0])
+    >>> bool(star_certificate(x, y))
+    True
+    >>> bool(star_certificate(x[::-1].copy(), y[::-1].copy()))  # clockwise
+    False
     """
     n = x.shape[0]
     box = np.empty(4)
@@ -139,40 +168,29 @@ def star_certificate(x, y):
     box[1] = x.max()
     box[2] = y.min()
     box[3] = y.max()
-    # a fixed pseudo-random order of blocks of consecutive edges (xorshift
-    # Fisher-Yates): Seidel's expected O(n) wants an order unrelated to the
-    # ring's, memory wants consecutive edges
+    # a fixed pseudo-random order (xorshift Fisher-Yates) of blocks of
+    # consecutive edges, and of the edges inside a block: Seidel's expected
+    # O(n) wants an order unrelated to the ring's, memory wants neighbours
     nb = (n + _LP_BLOCK - 1) // _LP_BLOCK
-    blocks = np.arange(nb)
-    st = np.uint64(0x9E3779B97F4A7C15)
-    for k in range(nb - 1, 0, -1):
-        st ^= st << np.uint64(13)
-        st ^= st >> np.uint64(7)
-        st ^= st << np.uint64(17)
-        r = np.int64(st % np.uint64(k + 1))
-        blocks[k], blocks[r] = blocks[r], blocks[k]
+    blocks = _shuffled(nb, np.uint64(0x9E3779B97F4A7C15))
+    inner = _shuffled(_LP_BLOCK, np.uint64(0x2545F4914F6CDD1D))
     # two opposite extreme points of the kernel: their midpoint is inside it,
     # strictly unless both lie on one edge line (a thin kernel along an
     # edge); then the mean of four, adding the perpendicular extremes
-    budget = 16 * n  # shared by the programs: O(n) on any input
-    ok, px, py, w = _kernel_lp(x, y, blocks, 1.0, 0.37, box, budget)
-    budget -= w
-    if not ok:
-        return False
-    ok, qx, qy, w = _kernel_lp(x, y, blocks, -1.0, -0.37, box, budget)
-    budget -= w
-    if not ok:
-        return False
-    if _star_around(x, y, 0.5 * (px + qx), 0.5 * (py + qy)):
-        return True
-    ok, rx, ry, w = _kernel_lp(x, y, blocks, -0.37, 1.0, box, budget)
-    budget -= w
-    if not ok:
-        return False
-    ok, sx, sy, w = _kernel_lp(x, y, blocks, 0.37, -1.0, box, budget)
-    if not ok:
-        return False
-    return _star_around(x, y, 0.25 * (px + qx + rx + sx), 0.25 * (py + qy + ry + sy))
+    budget = 32 * n  # shared by the programs: O(n) on any input
+    sx = 0.0
+    sy = 0.0
+    for d in range(4):
+        dx, dy = _DIRECTIONS[d]
+        ok, px, py, w = _kernel_lp(x, y, blocks, inner, dx, dy, box, budget)
+        if not ok:
+            return False
+        budget -= w
+        sx += px
+        sy += py
+        if d == 1 and _star_around(x, y, 0.5 * sx, 0.5 * sy):
+            return True
+    return _star_around(x, y, 0.25 * sx, 0.25 * sy)
 
 
 @jit
