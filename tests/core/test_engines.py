@@ -5,8 +5,10 @@ every reported array, bit for bit (NaN where NaN), on every polygon the test
 generators make, the degenerate ones included (collinear runs, repeated
 directions, axis-aligned combs, spirals).  The fast engine scans short pocket
 chains as the paper engine does and searches long ones on its box tree; the
-second half of each test sets the threshold to -1, so that every shadow is
-found by the box tree (:mod:`convexrope.core.raycast`).
+second run of each test sets the threshold to -1, so that every shadow is
+found by the box tree (:mod:`convexrope.core.raycast`), and the third also
+spends the box tree's budget from the start, so that every shadow comes
+from the pockets' shortest path trees (:mod:`convexrope.core.spm`).
 
 The fast engine's rope pass (:mod:`convexrope.core.rope_fast`) is also
 compared with the paper's kernel directly, in both senses, with its jump
@@ -40,9 +42,15 @@ from convexrope.core.validate import prepare
 from convexrope.testing import check_ropes
 
 
-def differences(pts) -> list[str]:
-    """Every field in which the two engines differ on ``pts``."""
-    return ropes_differences(convexrope.ropes(pts, engine="paper"), convexrope.ropes(pts))
+def differences(pts, mode: str = "default") -> list[str]:
+    """Every field in which the two engines differ on ``pts``; in the
+    ``trees`` mode also every shadow the shortest path trees did not answer
+    (the fast engine then searched the box tree: ``pocket_edges > 0``)."""
+    fast = convexrope.ropes(pts)
+    out = ropes_differences(convexrope.ropes(pts, engine="paper"), fast)
+    if mode == "trees" and fast.stats["shadow"]["pocket_edges"]:
+        out.append(f"{fast.stats['shadow']['pocket_edges']} edges searched, not mapped")
+    return out
 
 
 GENERATORS = G.generators()
@@ -57,10 +65,15 @@ FIXED = {
 }
 
 
-@pytest.fixture(params=["default", "tree_only"])
+@pytest.fixture(params=["default", "tree_only", "trees"])
 def threshold(request, monkeypatch):
-    if request.param == "tree_only":
+    """``tree_only``: every shadow searched on the box tree; ``trees``: every
+    shadow answered by the pockets' shortest path trees
+    (:mod:`convexrope.core.spm`, the budget spent from the start)."""
+    if request.param in ("tree_only", "trees"):
         monkeypatch.setattr(raycast, "LOCAL", -1)
+    if request.param == "trees":
+        monkeypatch.setattr(raycast, "BUDGET", -1)
     return request.param
 
 
@@ -70,7 +83,7 @@ def test_random_generators(gen, threshold):
     for k in range(120):
         R = random.Random(f"engines-{gen}-{k}")
         pts = G.reorient(R, GENERATORS[gen](R))
-        d = differences(pts)
+        d = differences(pts, threshold)
         if d:
             bad.append((k, d))
     assert bad == []
@@ -81,7 +94,7 @@ def test_fixed_polygons(name, threshold):
     rng = random.Random(name)
     pts = FIXED[name]
     for _ in range(3):  # the same polygon from other start vertices and orientations
-        assert differences(pts) == []
+        assert differences(pts, threshold) == []
         check_ropes(convexrope.ropes(pts), full=True)
         pts = G.reorient(rng, pts)
 
@@ -91,9 +104,9 @@ def test_larger_polygons(n, threshold):
     """Long pockets (the box tree's home ground with the default threshold):
     stars with deep spikes and combs of many teeth."""
     R = random.Random(n)
-    assert differences(G.random_star(R, n, integer=False)) == []
-    assert differences(G.comb(n // 6, n // 2)) == []
-    assert differences(G.rect_comb(n // 4)) == []
+    assert differences(G.random_star(R, n, integer=False), threshold) == []
+    assert differences(G.comb(n // 6, n // 2), threshold) == []
+    assert differences(G.rect_comb(n // 4), threshold) == []
 
 
 @pytest.mark.parametrize("gen", ["degenerate", "near_degenerate", "grid_walk", "paper"])

@@ -220,11 +220,13 @@ def _analyse(prep: Prepared, threads: bool | None = None, certify: bool = False,
         # with threads: the contacts in two halves on two threads (each
         # builds a box tree only if one of its pockets is long)
         h = m // 2 if threads else m
+        budget = raycast.BUDGET * n // (2 if threads else 1)
+        hb_p = np.ascontiguousarray(hull_p, dtype=np.int64)
         _pair(shoot,
-              (prep.x, prep.y, prep.xq, prep.yq, js[:h], sj[:h], s2j[:h], raycast.LOCAL,
-               st_sh, kind_c[:h], idx_c[:h], kind_w[:h], idx_w[:h]),
-              (prep.x, prep.y, prep.xq, prep.yq, js[h:], sj[h:], s2j[h:], raycast.LOCAL,
-               st_sh2, kind_c[h:], idx_c[h:], kind_w[h:], idx_w[h:]),
+              (prep.x, prep.y, prep.xq, prep.yq, js[:h], sj[:h], s2j[:h], hb_p, raycast.LOCAL,
+               budget, st_sh, kind_c[:h], idx_c[:h], kind_w[:h], idx_w[:h]),
+              (prep.x, prep.y, prep.xq, prep.yq, js[h:], sj[h:], s2j[h:], hb_p, raycast.LOCAL,
+               budget, st_sh2, kind_c[h:], idx_c[h:], kind_w[h:], idx_w[h:]),
               threads)
     itype = np.int32 if n < 2**31 - 1 else np.int64
     visible, sources, partial, hit_kind, hit_edge = kernel(A.compact, n)(

@@ -137,7 +137,7 @@ def certify(x, y, ccw, hull, visible, src, pos, start, full):
                     return WRONG_TURN, j, sense, on, und
             jp = (j - 1) % n
             if full and s != jp and s != (j + 1) % n:
-                kind, hit, _ = first_hit(x, y, box, stack, x[j], y[j], x[j], y[j],
+                kind, hit, _, _ = first_hit(x, y, box, stack, x[j], y[j], x[j], y[j],
                                          x[s], y[s], jp, j)
                 if kind != 2 or hit != s:
                     return CROSSES, j, sense, on, und
@@ -176,7 +176,7 @@ def certify(x, y, ccw, hull, visible, src, pos, start, full):
             if not ok or (hx == qx and hy == qy):
                 und[j] = True
                 continue
-            kind, hit, _ = first_hit(x, y, box, stack, jx, jy, qx, qy, hx, hy, (j - 1) % n, j)
+            kind, hit, _, _ = first_hit(x, y, box, stack, jx, jy, qx, qy, hx, hy, (j - 1) % n, j)
             if kind != 0:
                 return FREE_RAY, j, 0, on, und
     return OK, -1, 0, on, und

@@ -36,14 +36,20 @@ import numpy as np
 
 from ..config import jit
 from .predicates import cross_xy
-from .rope_pass import STAT_POCKET
+from .rope_pass import STAT_MAPPED, STAT_POCKET
 from .shooting import before, edge_hit, in_open_arc, scan_ray
+from .spm import spm_shadows
 
 #: Edges per leaf of the box tree.
 LEAF = 4
 
 #: Pocket chains of at most this many edges are scanned, not searched.
 LOCAL = 48
+
+#: Box-tree work (edges examined plus tree nodes visited) per vertex after
+#: which the shadow step answers from the pockets' shortest path trees
+#: instead (:func:`shoot_all_fast`); the benchmark families need about 10.
+BUDGET = 32
 
 # relative margin of the floating-point box tests (see the module docstring)
 _MARGIN = 2.0**-40
@@ -300,14 +306,17 @@ def _walk(x, y, box, stack, top, ox, oy, qx, qy, hx, hy, dx, dy, dd, dl, skip_a,
           bk, best, bax, bay, bbx, bby, bound, examined):
     """Search the subtree of node ``top`` front to back (nearest box first),
     skipping every box the ray misses or enters beyond the bound; returns the
-    updated search state (as :func:`_leaf`)."""
+    updated search state (as :func:`_leaf`) and the number of nodes taken
+    from the stack (each costs at most three box tests)."""
     M = box.shape[0] // 2
     if _box_near(box, top, ox, oy, dx, dy, bound) == np.inf:
-        return bk, best, bax, bay, bbx, bby, bound, examined
+        return bk, best, bax, bay, bbx, bby, bound, examined, 1
     stack[0] = top
     sp = 1
+    visits = 1
     while sp > 0:
         sp -= 1
+        visits += 1
         k = stack[sp]
         # re-check against the bound found since the node was pushed
         if _box_near(box, k, ox, oy, dx, dy, bound) == np.inf:
@@ -335,7 +344,7 @@ def _walk(x, y, box, stack, top, ox, oy, qx, qy, hx, hy, dx, dy, dd, dl, skip_a,
             if rc != np.inf:
                 stack[sp] = c + 1
                 sp += 1
-    return bk, best, bax, bay, bbx, bby, bound, examined
+    return bk, best, bax, bay, bbx, bby, bound, examined, visits
 
 
 @jit(nogil=True)
@@ -345,10 +354,11 @@ def first_hit(x, y, box, stack, ox, oy, qx, qy, hx, hy, skip_a, skip_b, start=-1
     The exact predicates use the points as given; the rounded direction
     ``d = h - q`` only steers the box tests.
 
-    Returns ``(kind, index, examined)`` as
-    :func:`convexrope.core.shooting.scan_ray`: kind 0 no hit, 2 the first
-    hit is vertex ``index``, 3 it is interior to edge ``(index, index + 1)``;
-    ``examined`` counts the edges looked at.  ``stack`` is scratch space of
+    Returns ``(kind, index, examined, visits)``: as
+    :func:`convexrope.core.shooting.scan_ray`, kind 0 no hit, 2 the first
+    hit is vertex ``index``, 3 it is interior to edge ``(index, index + 1)``,
+    and ``examined`` counts the edges looked at; ``visits`` counts the tree
+    nodes searched (the cost of the search is O(examined + visits)).  ``stack`` is scratch space of
     at least ``2 log2(M) + 2`` entries.  A vertex is tested as the start of
     its outgoing edge, so a vertex whose outgoing edge is skipped is never
     reported; the shadow step skips the two edges at the contact, whose far
@@ -380,8 +390,9 @@ def first_hit(x, y, box, stack, ox, oy, qx, qy, hx, hy, skip_a, skip_b, start=-1
     bby = 0.0
     bound = np.inf
     examined = 0
+    visits = 0
     if start < 0:
-        bk, best, bax, bay, bbx, bby, bound, examined = _walk(
+        bk, best, bax, bay, bbx, bby, bound, examined, visits = _walk(
             x, y, box, stack, 1, ox, oy, qx, qy, hx, hy, dx, dy, dd, dl, skip_a, skip_b,
             bk, best, bax, bay, bbx, bby, bound, examined)
     else:
@@ -390,13 +401,14 @@ def first_hit(x, y, box, stack, ox, oy, qx, qy, hx, hy, skip_a, skip_b, start=-1
             x, y, k, M, ox, oy, qx, qy, hx, hy, dx, dy, dd, dl, skip_a, skip_b,
             bk, best, bax, bay, bbx, bby, bound, examined)
         while k > 1:
-            bk, best, bax, bay, bbx, bby, bound, examined = _walk(
+            bk, best, bax, bay, bbx, bby, bound, examined, w = _walk(
                 x, y, box, stack, k ^ 1, ox, oy, qx, qy, hx, hy, dx, dy, dd, dl,
                 skip_a, skip_b, bk, best, bax, bay, bbx, bby, bound, examined)
+            visits += w
             k >>= 1
     if bk == 2:
         best = best % (x.shape[0] - 1)
-    return bk, best, examined
+    return bk, best, examined, visits
 
 
 @jit
@@ -428,17 +440,25 @@ def _pocket(x, y, j, s, s2):
 
 
 @jit(nogil=True)
-def shoot_all_fast(x, y, xq, yq, js, ss, s2s, local, stats, kind_c, idx_c, kind_w, idx_w):
+def shoot_all_fast(x, y, xq, yq, js, ss, s2s, hb, local, budget, stats, kind_c, idx_c, kind_w,
+                   idx_w):
     """Both senses' shadows of the contacts ``js`` (internal numbering) with
     CCW sources ``ss`` and CW sources ``s2s``, exactly as the paper engine's
     two :func:`~convexrope.core.shooting.shoot_all` calls give them: the CCW
     sense in internal numbering, the CW sense in the numbering of the
     mirrored reversal ``xq, yq``.
 
-    A pocket chain of at most ``local`` edges (:data:`LOCAL`; -1: none) is scanned as the paper
-    engine does; a longer one is searched with :func:`first_hit` on one box
-    tree of the internal polygon, built on first need and shared by both
-    senses (the CW ray is mapped back to the internal polygon).
+    A pocket chain of at most ``local`` edges (:data:`LOCAL`; -1: none) is
+    scanned as the paper engine does; a longer one is searched with
+    :func:`first_hit` on one box tree of the internal polygon, built on
+    first need and shared by both senses (the CW ray is mapped back to the
+    internal polygon).  Once those searches have cost more than ``budget``
+    (edges examined plus tree nodes visited; :data:`BUDGET` per vertex), the
+    remaining long-pocket shots are answered from the pockets' shortest
+    path trees (:func:`convexrope.core.spm.spm_shadows`, O(n log n) for
+    both senses, over the pockets of the hull boundary ``hb`` longer than
+    ``local``): so the whole step is O(n log n) in the worst case.  A shot
+    whose tree parent is not its source (never seen) is searched anyway.
 
     Fills ``kind_c, idx_c, kind_w, idx_w`` (int64, one entry per contact:
     the hit kind and index of each sense), so that two threads can fill two
@@ -447,8 +467,12 @@ def shoot_all_fast(x, y, xq, yq, js, ss, s2s, local, stats, kind_c, idx_c, kind_
     n = x.shape[0] - 1
     box = np.empty((0, 6))
     stack = np.empty(2 * 64 + 4, np.int64)
+    none = np.empty(0, np.int64)
+    par_c, spk_c, spi_c, par_w, spk_w, spi_w = none, none, none, none, none, none
     m = js.shape[0]
     examined = 0
+    work = 0
+    mapped = 0
     for q in range(m):
         t = js[q]
         tp = t - 1 if t > 0 else n - 1
@@ -472,18 +496,34 @@ def shoot_all_fast(x, y, xq, yq, js, ss, s2s, local, stats, kind_c, idx_c, kind_
                 if (last - first) % n <= local:
                     k, i, e = scan_ray(px, py, px[u], py[u], px[s], py[s], px[u], py[u],
                                        first, last)
+                    examined += e
                 else:
-                    if box.shape[0] == 0:
-                        box = build_tree(x, y)
-                    w = ss[q] if sense == 0 else s2s[q]
-                    k, i, e = first_hit(x, y, box, stack, x[t], y[t], x[w], y[w], x[t], y[t], tp, t,
-                                        t)
-                    if sense == 1:
-                        if k == 2:
-                            i = (n - i) % n
-                        elif k == 3:
-                            i = (n - i - 1) % n
-                examined += e
+                    if work > budget:
+                        if par_c.shape[0] == 0:
+                            par_c, spk_c, spi_c = spm_shadows(x, y, hb, local)
+                            par_w, spk_w, spi_w = spm_shadows(xq, yq, np.sort((n - hb) % n),
+                                                              local)
+                        if sense == 0 and par_c[u] == s % n and spk_c[u] > 0:
+                            k = spk_c[u]
+                            i = spi_c[u]
+                        elif sense == 1 and par_w[u] == s % n and spk_w[u] > 0:
+                            k = spk_w[u]
+                            i = spi_w[u]
+                    if k < 0:
+                        if box.shape[0] == 0:
+                            box = build_tree(x, y)
+                        w = ss[q] if sense == 0 else s2s[q]
+                        k, i, e, visits = first_hit(x, y, box, stack, x[t], y[t], x[w], y[w],
+                                                    x[t], y[t], tp, t, t)
+                        if sense == 1:
+                            if k == 2:
+                                i = (n - i) % n
+                            elif k == 3:
+                                i = (n - i - 1) % n
+                        examined += e
+                        work += e + visits
+                    else:
+                        mapped += 1
             if sense == 0:
                 kind_c[q] = k
                 idx_c[q] = i
@@ -491,3 +531,4 @@ def shoot_all_fast(x, y, xq, yq, js, ss, s2s, local, stats, kind_c, idx_c, kind_
                 kind_w[q] = k
                 idx_w[q] = i
     stats[STAT_POCKET] += examined
+    stats[STAT_MAPPED] += mapped

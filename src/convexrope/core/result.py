@@ -17,7 +17,7 @@ Sense = Literal["ccw", "cw"]
 
 #: Names of the work counters of one pass, in the order of the kernels'
 #: ``stats`` array (:data:`convexrope.core.rope_pass.STAT_TURNS` ...).
-STAT_NAMES = ("turns", "tests", "pushes", "patches", "pocket_edges", "restored")
+STAT_NAMES = ("turns", "tests", "pushes", "patches", "pocket_edges", "restored", "mapped")
 
 
 class Shadow(NamedTuple):

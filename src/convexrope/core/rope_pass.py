@@ -42,7 +42,8 @@ STAT_PUSHES = 2  # stack pushes
 STAT_PATCHES = 3  # iterations of the path-patching loop (Fig. 9)
 STAT_POCKET = 4  # edges examined by the shadow ray shooting
 STAT_RESTORED = 5  # positions rewritten by chain restores (fast pass; <= 2n)
-N_STATS = 6
+STAT_MAPPED = 6  # shadows answered by the pockets' shortest path trees (core/spm.py)
+N_STATS = 7
 
 # Helpers take coordinates, not arrays: numba compiles small helpers that
 # take arrays into markedly slower loops (measured 3-4x).
