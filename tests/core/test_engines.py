@@ -315,6 +315,35 @@ def test_engines_agree_on_combs_and_coastlines(family):
     assert differences(G.reorient(R, pts)) == []
 
 
+@pytest.mark.parametrize("family", sorted(FAMILIES))
+def test_trees_agree_on_combs_and_coastlines(family, monkeypatch):
+    """Every long-pocket shadow answered by the shortest path trees, on the
+    families of the benchmark: what the paper engine gives."""
+    monkeypatch.setattr(raycast, "LOCAL", -1)
+    monkeypatch.setattr(raycast, "BUDGET", -1)
+    R = random.Random(family)
+    pts = FAMILIES[family](2000, R)
+    assert differences(pts, "trees") == []
+    assert differences(G.reorient(R, pts), "trees") == []
+
+
+def test_shadow_step_switches_to_the_trees_when_the_budget_is_spent(monkeypatch):
+    """With a budget of one unit of box-tree work per vertex the step starts
+    on the box tree and finishes on the trees: both ran, and the result is
+    the paper engine's."""
+    monkeypatch.setattr(raycast, "LOCAL", -1)
+    monkeypatch.setattr(raycast, "BUDGET", 1)
+    R = random.Random("switch")
+    both = 0
+    for pts in (G.random_star(R, 3000, integer=False), G.comb(200, 400),
+                FAMILIES["coastline"](4000, R), G.rect_comb(300)):
+        fast = convexrope.ropes(pts)
+        assert ropes_differences(convexrope.ropes(pts, engine="paper"), fast) == []
+        sh = fast.stats["shadow"]
+        both += sh["mapped"] > 0 and sh["pocket_edges"] > 0
+    assert both >= 3
+
+
 @st.composite
 def rope_polygons(draw):
     """Random simple polygons: a test generator with a drawn seed, or a comb
@@ -347,6 +376,15 @@ def test_hypothesis_fast_pass(pts):
 @given(rope_polygons())
 def test_hypothesis_engines(pts):
     assert differences(pts) == []
+
+
+@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(rope_polygons())
+def test_hypothesis_trees(pts):
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(raycast, "LOCAL", -1)
+        mp.setattr(raycast, "BUDGET", -1)
+        assert differences(pts, "trees") == []
 
 
 @pytest.mark.parametrize("gen", ["star", "grid_walk", "degenerate"])

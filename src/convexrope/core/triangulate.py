@@ -170,10 +170,10 @@ def _sg_insert(px, py, e, v, left, right, par, root, count, flat, stack):
             u = left[u]
         depth += 1
     par[e] = u
-    # deeper than log base 3/2 of the size (plus one): rebuild the subtree
-    # of the lowest ancestor holding more than 2/3 of its subtree on one side
-    limit = np.log(count + 1.0) / np.log(1.5) + 1.0
-    if depth <= limit:
+    # ``depth`` edges below the root: deeper than log base 3/2 of the size,
+    # rebuild the subtree of the lowest ancestor holding more than 2/3 of
+    # its subtree on one side (there is one, else the depth would be less)
+    if depth <= np.log(count) / np.log(1.5):
         return root
     child = e
     size_c = 1
