@@ -328,11 +328,11 @@ def test_trees_agree_on_combs_and_coastlines(family, monkeypatch):
 
 
 def test_shadow_step_switches_to_the_trees_when_the_budget_is_spent(monkeypatch):
-    """With a budget of one unit of box-tree work per vertex the step starts
-    on the box tree and finishes on the trees: both ran, and the result is
-    the paper engine's."""
+    """With a budget of 0 the step searches the box tree until its work is
+    positive, then reads the trees: both ran, and the result is the paper
+    engine's."""
     monkeypatch.setattr(raycast, "LOCAL", -1)
-    monkeypatch.setattr(raycast, "BUDGET", 1)
+    monkeypatch.setattr(raycast, "BUDGET", 0)
     R = random.Random("switch")
     both = 0
     for pts in (G.random_star(R, 3000, integer=False), G.comb(200, 400),

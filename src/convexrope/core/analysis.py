@@ -220,7 +220,7 @@ def _analyse(prep: Prepared, threads: bool | None = None, certify: bool = False,
         # with threads: the contacts in two halves on two threads (each
         # builds a box tree only if one of its pockets is long)
         h = m // 2 if threads else m
-        budget = raycast.BUDGET * n // (2 if threads else 1)
+        budget = raycast.BUDGET * n * max(1, int(n).bit_length()) // (2 if threads else 1)
         hb_p = np.ascontiguousarray(hull_p, dtype=np.int64)
         _pair(shoot,
               (prep.x, prep.y, prep.xq, prep.yq, js[:h], sj[:h], s2j[:h], hb_p, raycast.LOCAL,

@@ -38,7 +38,7 @@ from ..config import jit
 from .predicates import cross_xy
 from .rope_pass import STAT_MAPPED, STAT_POCKET
 from .shooting import before, edge_hit, in_open_arc, scan_ray
-from .spm import spm_shadows
+from .spm import spm_lookup
 
 #: Edges per leaf of the box tree.
 LEAF = 4
@@ -46,10 +46,11 @@ LEAF = 4
 #: Pocket chains of at most this many edges are scanned, not searched.
 LOCAL = 48
 
-#: Box-tree work (edges examined plus tree nodes visited) per vertex after
-#: which the shadow step answers from the pockets' shortest path trees
-#: instead (:func:`shoot_all_fast`); the benchmark families need about 10.
-BUDGET = 32
+#: Box-tree work (edges examined plus tree nodes visited), in units of
+#: n log2 n, after which the shadow step answers from the pockets' shortest
+#: path trees instead (:func:`shoot_all_fast`): 8 n log2 n is 160 per
+#: vertex at 10^6 vertices, where the benchmark families need 2-41.
+BUDGET = 8
 
 # relative margin of the floating-point box tests (see the module docstring)
 _MARGIN = 2.0**-40
@@ -453,11 +454,12 @@ def shoot_all_fast(x, y, xq, yq, js, ss, s2s, hb, local, budget, stats, kind_c, 
     :func:`first_hit` on one box tree of the internal polygon, built on
     first need and shared by both senses (the CW ray is mapped back to the
     internal polygon).  Once those searches have cost more than ``budget``
-    (edges examined plus tree nodes visited; :data:`BUDGET` per vertex), the
-    remaining long-pocket shots are answered from the pockets' shortest
-    path trees (:func:`convexrope.core.spm.spm_shadows`, O(n log n) for
-    both senses, over the pockets of the hull boundary ``hb`` longer than
-    ``local``): so the whole step is O(n log n) in the worst case.  A shot
+    (edges examined plus tree nodes visited; ``budget`` is :data:`BUDGET`
+    times n log2 n, split between the threads), the remaining long-pocket
+    shots are answered from the pockets' shortest path trees
+    (:func:`convexrope.core.spm.spm_lookup`: each pocket of the hull
+    boundary ``hb`` that a shot needs, once per sense, O(m log m) for m
+    vertices): so the whole step is O(n log n) in the worst case.  A shot
     whose tree parent is not its source (never seen) is searched anyway.
 
     Fills ``kind_c, idx_c, kind_w, idx_w`` (int64, one entry per contact:
@@ -469,6 +471,9 @@ def shoot_all_fast(x, y, xq, yq, js, ss, s2s, hb, local, budget, stats, kind_c, 
     stack = np.empty(2 * 64 + 4, np.int64)
     none = np.empty(0, np.int64)
     par_c, spk_c, spi_c, par_w, spk_w, spi_w = none, none, none, none, none, none
+    done_c = np.zeros(0, np.bool_)
+    done_w = np.zeros(0, np.bool_)
+    hbq = none
     m = js.shape[0]
     examined = 0
     work = 0
@@ -500,15 +505,24 @@ def shoot_all_fast(x, y, xq, yq, js, ss, s2s, hb, local, budget, stats, kind_c, 
                 else:
                     if work > budget:
                         if par_c.shape[0] == 0:
-                            par_c, spk_c, spi_c = spm_shadows(x, y, hb, local)
-                            par_w, spk_w, spi_w = spm_shadows(xq, yq, np.sort((n - hb) % n),
-                                                              local)
-                        if sense == 0 and par_c[u] == s % n and spk_c[u] > 0:
-                            k = spk_c[u]
-                            i = spi_c[u]
-                        elif sense == 1 and par_w[u] == s % n and spk_w[u] > 0:
-                            k = spk_w[u]
-                            i = spi_w[u]
+                            # (allocated only now: no cost unless the budget is spent)
+                            par_c = np.full(n, -1, np.int64)
+                            spk_c = np.full(n, -1, np.int64)
+                            spi_c = np.full(n, -1, np.int64)
+                            par_w = np.full(n, -1, np.int64)
+                            spk_w = np.full(n, -1, np.int64)
+                            spi_w = np.full(n, -1, np.int64)
+                            done_c = np.zeros(hb.shape[0], np.bool_)
+                            done_w = np.zeros(hb.shape[0], np.bool_)
+                            hbq = np.sort((n - hb) % n)
+                        if sense == 0:
+                            p_, k_, i_ = spm_lookup(x, y, hb, u, par_c, spk_c, spi_c, done_c)
+                        else:
+                            p_, k_, i_ = spm_lookup(xq, yq, hbq, u, par_w, spk_w, spi_w,
+                                                    done_w)
+                        if p_ == s % n and k_ > 0:
+                            k = k_
+                            i = i_
                     if k < 0:
                         if box.shape[0] == 0:
                             box = build_tree(x, y)

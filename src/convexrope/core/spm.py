@@ -271,3 +271,35 @@ def spm_shadows(x, y, hb, local):
         if hz - ha > local and hz - ha >= 2:
             _pocket_shadows(x, y, ha, hz - ha + 1, par, kind, idx)
     return par, kind, idx
+
+
+@jit
+def pocket_of(hb, u, n):
+    """The pocket of vertex ``u``: the ``t`` with ``hb[t] <= u < hb[t + 1]``
+    (the last pocket runs from ``hb[-1]`` to ``hb[0] + n``)."""
+    lo = 0
+    hi = hb.shape[0] - 1
+    while lo < hi:
+        mid = (lo + hi + 1) // 2
+        if hb[mid] <= u:
+            lo = mid
+        else:
+            hi = mid - 1
+    return lo
+
+
+@jit
+def spm_lookup(x, y, hb, u, par, kind, idx, done):
+    """:func:`spm_shadows`'s answer for vertex ``u``, computing only the
+    pocket of ``u``, and only once (``done`` per pocket; ``par``, ``kind``
+    and ``idx`` per vertex, filled with -1 at first): ``(par, kind, idx)``
+    of ``u``."""
+    n = x.shape[0] - 1
+    t = pocket_of(hb, u, n)
+    if not done[t]:
+        done[t] = True
+        ha = hb[t]
+        hz = hb[t + 1] if t + 1 < hb.shape[0] else hb[0] + n
+        if hz - ha >= 2:
+            _pocket_shadows(x, y, ha, hz - ha + 1, par, kind, idx)
+    return par[u], kind[u], idx[u]
