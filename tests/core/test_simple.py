@@ -13,6 +13,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import random
 import subprocess
 import sys
 from fractions import Fraction
@@ -114,11 +115,18 @@ def has_degenerate_edge(points):
 
 
 def run(points):
-    """``find_intersection`` on a list of (x, y)."""
+    """``find_intersection`` on a list of (x, y); the same answer with the
+    status a scapegoat tree from the start and from a few steps in (the
+    in-order sequence, and so every decision, does not depend on the
+    tree's shape)."""
     arr = np.asarray(points, dtype=np.float64).reshape(-1, 2)
     x = np.ascontiguousarray(arr[:, 0])
     y = np.ascontiguousarray(arr[:, 1])
     a, b = find_intersection(x, y)
+    if len(x) >= 3:
+        order = lex_order(x, y)
+        for budget in (0, 7):
+            assert find_intersection_ordered(x, y, order, budget) == (a, b), budget
     return int(a), int(b)
 
 
@@ -563,3 +571,53 @@ def test_numpy_order_on_large_tied_and_untied_input(n):
     for x in (rng.random(n), np.floor(rng.random(n) * 50)):
         y = np.floor(rng.random(n) * 7)
         assert np.array_equal(lex_order(x, y), np.lexsort((y, x)))
+
+
+def test_scapegoat_status_stays_shallow_and_ordered():
+    """The status in its scapegoat mode alone: horizontal edges at heights
+    0 .. k-1 inserted bottom up (the worst order for a plain search tree)
+    keep the depth within log base 3/2 of the size plus one, the in-order
+    list by height, through deletions and the rebuilds they cause."""
+    from convexrope.core import simple as S
+
+    k = 400
+    tree = np.empty(k, dtype=S._NODE)
+    root = np.zeros(6, dtype=np.int64)
+    root[S._ROOT] = -1
+    root[S._MODE] = 1
+    flat = np.empty(k, dtype=np.int32)
+
+    def depth():
+        best, todo = 0, [(int(root[S._ROOT]), 0)] if root[S._ROOT] >= 0 else []
+        while todo:
+            u, d = todo.pop()
+            best = max(best, d)
+            todo += [(int(c), d + 1) for c in (tree[u]["lo"], tree[u]["hi"]) if c != -1]
+        return best
+
+    def in_order():
+        u = int(root[S._ROOT])
+        if u < 0:
+            return []
+        while tree[u]["lo"] != -1:
+            u = int(tree[u]["lo"])
+        out = []
+        while u != -1:
+            out.append(u)
+            u = int(tree[u]["next"])
+        return out
+
+    for i in range(k):
+        S._fresh(i, 0, tree)
+        S._put(i, i, 0.0, float(i), 1.0, float(i), tree)
+        hit, _, _ = S._insert(i, tree, root, flat)
+        assert hit == -1
+        assert depth() <= np.log(i + 1) / np.log(1.5) + 1
+    assert in_order() == list(range(k))
+    live = list(range(k))
+    rng = random.Random(4)
+    for e in rng.sample(live, 3 * k // 4):
+        S._delete(e, tree, root, flat)
+        live.remove(e)
+        assert in_order() == live
+        assert depth() <= np.log(2 * len(live) + 1) / np.log(1.5) + 1

@@ -4,7 +4,7 @@ A ring of ``n >= 3`` vertices ``p_0 .. p_{n-1}`` has the edges
 ``e_k = [p_k, p_{(k+1) % n}]``.  It is *simple* when no two edges meet,
 except consecutive edges ``e_k, e_{k+1}``, and those only at their shared
 vertex.  :func:`find_intersection` decides this exactly in ``O(n log n)``
-expected time and, when the ring is not simple, names two edges that meet
+time in the worst case and, when the ring is not simple, names two edges that meet
 illegally.  :func:`convexrope.core.star.star_certificate` proves a
 star-shaped ring simple in ``O(n)`` first (the shell skips the sweep then).
 
@@ -30,7 +30,10 @@ Algorithm
    special case.  The *start* of an edge is its endpoint of lower rank, its
    *stop* the other one.  The *status* holds the edges that the sweep line
    currently cuts, ordered from below to above, in a treap (array-backed, with
-   fixed pseudo-random priorities and an in-order linked list).  At vertex
+   fixed pseudo-random priorities and an in-order linked list) that turns
+   into a scapegoat tree if its work passes ``4 n log2 n + 16 n`` (see
+   ``_ALPHA_NUM``), so the sweep is ``O(n log n)`` in the worst case.  At
+   vertex
    ``v`` the edges ``e_in = (v-1, v)`` and ``e_out = (v, v+1)`` each start or
    stop:
 
@@ -136,6 +139,27 @@ _NODE = np.dtype(
 
 # Links are int32.
 _MAX_N = 2**31 - 1
+
+# The status starts as a treap and turns into a scapegoat tree (Galperin and
+# Rivest 1993) if the treap's work (search steps and rotations) passes
+# 4 n log2 n + 16 n, about three times what random priorities give: the
+# whole tree is rebuilt balanced then, and from there a node inserted deeper
+# than log base 3/2 of the size has the subtree of its lowest ancestor with
+# more than 2/3 of its subtree on one side rebuilt balanced (and the whole
+# tree is rebuilt when the size falls below half its peak).  So the sweep is
+# O(n log n) in the worst case, whatever the input knows of the priorities,
+# at the treap's speed on every input measured (the scapegoat tree alone is
+# 20-60 % slower on random stars, whose status edges arrive in runs).
+_ALPHA_NUM = 2
+_ALPHA_DEN = 3
+
+# Fields of the ``root`` array that the status helpers update in place.
+_ROOT = 0  # the root slot (-1: empty)
+_SIZE = 1  # edges in the status
+_PEAK = 2  # largest size since the last rebuild of the whole tree
+_WORK = 3  # treap search steps and rotations so far
+_MODE = 4  # 0 treap, 1 scapegoat tree
+_BUDGET = 5  # treap work after which the mode turns to 1
 
 
 # ---------------------------------------------------------------------------
@@ -304,12 +328,185 @@ def _meet_illegally(tree, n, p, q):
 # Sweep status: a treap in a preallocated table (see ``_NODE``)
 # ---------------------------------------------------------------------------
 #
-# ``root`` is a one-element array so that the helpers can update it in place.
+# ``root`` is a small array so that the helpers can update it in place (the
+# fields ``_ROOT`` .. ``_BUDGET`` above); ``flat`` is scratch for rebuilds.
+
+
+@jit
+def _subtree_size(node, tree, flat):
+    """Number of slots in the subtree of ``node`` (``flat`` as the stack)."""
+    if node == -1:
+        return 0
+    flat[0] = node
+    top = 1
+    count = 0
+    while top > 0:
+        top -= 1
+        u = flat[top]
+        count += 1
+        lo = tree[u]["lo"]
+        hi = tree[u]["hi"]
+        if lo != -1:
+            flat[top] = lo
+            top += 1
+        if hi != -1:
+            flat[top] = hi
+            top += 1
+    return count
+
+
+@jit
+def _rebuild(node, size, tree, root, flat):
+    """Rebuild the subtree of ``node`` (``size`` slots) perfectly balanced.
+
+    Its slots in order are the ``size`` steps of the in-order list from its
+    lowest slot; the new shape is built from ranges of them (a stack of at
+    most 2 log2(size) + 2 ranges)."""
+    up = tree[node]["par"]
+    left_side = up != -1 and tree[up]["lo"] == node
+    u = node
+    while tree[u]["lo"] != -1:
+        u = tree[u]["lo"]
+    for k in range(size):
+        flat[k] = u
+        u = tree[u]["next"]
+    ranges = np.empty((2 * 64 + 4, 4), np.int64)
+    ranges[0, 0] = 0
+    ranges[0, 1] = size - 1
+    ranges[0, 2] = up
+    ranges[0, 3] = 1 if left_side else 0
+    top = 1
+    first = True
+    while top > 0:
+        top -= 1
+        lo = ranges[top, 0]
+        hi = ranges[top, 1]
+        p = ranges[top, 2]
+        side = ranges[top, 3]
+        if lo > hi:
+            continue
+        mid = (lo + hi) // 2
+        w = flat[mid]
+        tree[w]["par"] = p
+        tree[w]["lo"] = -1
+        tree[w]["hi"] = -1
+        if first:
+            first = False
+            if up == -1:
+                root[_ROOT] = w
+            elif left_side:
+                tree[up]["lo"] = w
+            else:
+                tree[up]["hi"] = w
+        elif side == 1:
+            tree[p]["lo"] = w
+        else:
+            tree[p]["hi"] = w
+        ranges[top, 0] = lo
+        ranges[top, 1] = mid - 1
+        ranges[top, 2] = w
+        ranges[top, 3] = 1
+        ranges[top + 1, 0] = mid + 1
+        ranges[top + 1, 1] = hi
+        ranges[top + 1, 2] = w
+        ranges[top + 1, 3] = 0
+        top += 2
+
+
+@jit
+def _balance(f, depth, tree, root, flat):
+    """The scapegoat mode's rebalancing after inserting slot ``f`` at
+    ``depth`` edges below the root (-1: not known yet): if that is deeper
+    than log base 3/2 of the size, rebuild the subtree of the lowest
+    ancestor of ``f`` that holds more than 2/3 of its own subtree on one
+    side (one exists: a path whose every step keeps at least a third of the
+    size off it is shorter)."""
+    if depth < 0:
+        depth = 0
+        u = f
+        while tree[u]["par"] != -1:
+            u = tree[u]["par"]
+            depth += 1
+    if depth <= np.log(root[_SIZE]) / np.log(_ALPHA_DEN / _ALPHA_NUM):
+        return
+    child = f
+    size_c = 1
+    p = tree[f]["par"]
+    while p != -1:
+        other = tree[p]["hi"] if tree[p]["lo"] == child else tree[p]["lo"]
+        size_p = size_c + 1 + _subtree_size(other, tree, flat)
+        if _ALPHA_DEN * size_c > _ALPHA_NUM * size_p:
+            _rebuild(p, size_p, tree, root, flat)
+            return
+        child = p
+        size_c = size_p
+        p = tree[p]["par"]
+
+
+@jit
+def _transplant(u, w, tree, root):
+    """Put the subtree of slot ``w`` (or nothing, -1) where that of ``u`` was."""
+    p = tree[u]["par"]
+    if p == -1:
+        root[_ROOT] = w
+    elif tree[p]["lo"] == u:
+        tree[p]["lo"] = w
+    else:
+        tree[p]["hi"] = w
+    if w != -1:
+        tree[w]["par"] = p
+
+
+@jit
+def _delete_balanced(e, tree, root, flat):
+    """:func:`_delete` in the scapegoat mode: the next slot up takes the
+    place of a slot with two children; the whole tree is rebuilt when the
+    size falls below half its peak.
+
+    Returns
+    -------
+    below, above : int
+        The slots of the former neighbours of ``e``, now adjacent (``-1`` for
+        none).
+    """
+    below = tree[e]["prev"]
+    above = tree[e]["next"]
+    if below != -1:
+        tree[below]["next"] = above
+    if above != -1:
+        tree[above]["prev"] = below
+    lo = tree[e]["lo"]
+    hi = tree[e]["hi"]
+    if lo == -1:
+        _transplant(e, hi, tree, root)
+    elif hi == -1:
+        _transplant(e, lo, tree, root)
+    else:
+        # the next slot up takes e's place in the shape
+        w = above
+        if tree[w]["par"] != e:
+            _transplant(w, tree[w]["hi"], tree, root)
+            tree[w]["hi"] = hi
+            tree[hi]["par"] = w
+        _transplant(e, w, tree, root)
+        tree[w]["lo"] = lo
+        tree[lo]["par"] = w
+    tree[e]["par"] = -1
+    tree[e]["lo"] = -1
+    tree[e]["hi"] = -1
+    root[_SIZE] -= 1
+    if root[_SIZE] > 0 and 2 * root[_SIZE] < root[_PEAK]:
+        _rebuild(root[_ROOT], root[_SIZE], tree, root, flat)
+        root[_PEAK] = root[_SIZE]
+    elif root[_SIZE] == 0:
+        root[_PEAK] = 0
+    return below, above
 
 
 @jit
 def _rotate_up(node, tree, root):
     """Rotate ``node`` above its parent, keeping the in-order sequence."""
+    root[_WORK] += 1
     p = tree[node]["par"]
     g = tree[p]["par"]
     if tree[p]["lo"] == node:
@@ -329,7 +526,7 @@ def _rotate_up(node, tree, root):
     tree[p]["par"] = node
     tree[node]["par"] = g
     if g == -1:
-        root[0] = node
+        root[_ROOT] = node
     elif tree[g]["lo"] == p:
         tree[g]["lo"] = node
     else:
@@ -337,12 +534,14 @@ def _rotate_up(node, tree, root):
 
 
 @jit
-def _link_and_lift(f, below, above, tree, root):
+def _link_and_lift(f, below, above, depth, tree, root, flat):
     """Finish inserting the new leaf slot ``f`` between slots ``below`` and
     ``above``.
 
-    Threads ``f`` into the in-order list, then rotates it up until the heap
-    order of the priorities holds again.
+    Threads ``f`` into the in-order list, then (treap) rotates it up until
+    the heap order of the priorities holds again, or (scapegoat tree)
+    rebalances (:func:`_balance`; ``depth`` edges below the root, -1: not
+    known).
     """
     tree[f]["prev"] = below
     tree[f]["next"] = above
@@ -350,6 +549,12 @@ def _link_and_lift(f, below, above, tree, root):
         tree[below]["next"] = f
     if above != -1:
         tree[above]["prev"] = f
+    root[_SIZE] += 1
+    if root[_SIZE] > root[_PEAK]:
+        root[_PEAK] = root[_SIZE]
+    if root[_MODE] == 1:
+        _balance(f, depth, tree, root, flat)
+        return
     prio = tree[f]["prio"]
     while True:
         p = tree[f]["par"]
@@ -359,7 +564,7 @@ def _link_and_lift(f, below, above, tree, root):
 
 
 @jit
-def _insert(f, tree, root):
+def _insert(f, tree, root, flat):
     """Insert the edge in slot ``f`` into the status by a binary search.
 
     Used for the first of two edges starting at a vertex ``c``; then no status
@@ -375,8 +580,10 @@ def _insert(f, tree, root):
         Slot of the edge to insert (its row holds the edge and its ends).
     tree : ndarray of ``_NODE``
         Status table.
-    root : ndarray of int64, shape (1,)
-        Treap root.
+    root : ndarray of int64
+        The status's root slot, size, mode and work (fields ``_ROOT`` ..).
+    flat : ndarray of int32
+        Scratch for rebuilds.
 
     Returns
     -------
@@ -389,14 +596,16 @@ def _insert(f, tree, root):
     """
     cx = tree[f]["sx"]
     cy = tree[f]["sy"]
-    node = root[0]
+    node = root[_ROOT]
     parent = -1
     below = -1
     above = -1
     go_up = False
+    depth = 0
     # The in-order neighbours of the new leaf are the last nodes where the
     # search turned upwards (below) and downwards (above).
     while node != -1:
+        depth += 1
         rec = tree[node]
         ax = rec["sx"]
         ay = rec["sy"]
@@ -417,17 +626,18 @@ def _insert(f, tree, root):
     tree[f]["lo"] = -1
     tree[f]["hi"] = -1
     if parent == -1:
-        root[0] = f
+        root[_ROOT] = f
     elif go_up:
         tree[parent]["hi"] = f
     else:
         tree[parent]["lo"] = f
-    _link_and_lift(f, below, above, tree, root)
+    root[_WORK] += depth
+    _link_and_lift(f, below, above, depth, tree, root, flat)
     return -1, below, above
 
 
 @jit
-def _insert_beside(anchor, f, up, tree, root):
+def _insert_beside(anchor, f, up, tree, root, flat):
     """Insert slot ``f`` as the in-order neighbour of slot ``anchor`` (no
     comparisons).
 
@@ -442,8 +652,8 @@ def _insert_beside(anchor, f, up, tree, root):
         Slot of the edge to insert.
     up : bool
         Insert just above ``anchor`` (else just below).
-    tree, root : ndarray
-        Status table and treap root.
+    tree, root, flat : ndarray
+        Status table, root fields and scratch (as :func:`_insert`).
 
     Returns
     -------
@@ -483,12 +693,12 @@ def _insert_beside(anchor, f, up, tree, root):
     tree[f]["par"] = parent
     tree[f]["lo"] = -1
     tree[f]["hi"] = -1
-    _link_and_lift(f, below, above, tree, root)
+    _link_and_lift(f, below, above, -1, tree, root, flat)
     return below, above
 
 
 @jit
-def _delete(e, tree, root):
+def _delete(e, tree, root, flat):
     """Remove the edge in slot ``e`` from the status (by handle, no
     comparisons).
 
@@ -498,12 +708,15 @@ def _delete(e, tree, root):
         The slots of the former neighbours of ``e``, now adjacent (``-1`` for
         none).
     """
+    if root[_MODE] == 1:
+        return _delete_balanced(e, tree, root, flat)
     below = tree[e]["prev"]
     above = tree[e]["next"]
     if below != -1:
         tree[below]["next"] = above
     if above != -1:
         tree[above]["prev"] = below
+    root[_SIZE] -= 1
     # Rotate e down to a leaf, always lifting the child of larger priority.
     while True:
         lo = tree[e]["lo"]
@@ -521,7 +734,7 @@ def _delete(e, tree, root):
         _rotate_up(c, tree, root)
     p = tree[e]["par"]
     if p == -1:
-        root[0] = -1
+        root[_ROOT] = -1
     elif tree[p]["lo"] == e:
         tree[p]["lo"] = -1
     else:
@@ -610,8 +823,9 @@ def find_intersection(x, y):
 
     Notes
     -----
-    Shamos–Hoey sweep in ``O(n log n)`` expected time (the status is a treap
-    with fixed pseudo-random priorities) and ``O(n)`` memory; all decisions
+    Shamos–Hoey sweep in ``O(n log n)`` time in the worst case (the status
+    is a treap with fixed pseudo-random priorities that turns into a
+    scapegoat tree if it works too hard) and ``O(n)`` memory; all decisions
     are exact.  See the module docstring for the algorithm and why it is
     correct.  The pair returned is the first illegal pair met by the sweep,
     which need not be the first in any other sense.
@@ -624,11 +838,13 @@ def find_intersection(x, y):
 
 
 @jit(nogil=True)
-def find_intersection_ordered(x, y, order):
+def find_intersection_ordered(x, y, order, budget=-1):
     """:func:`find_intersection`, given the lexicographic order of the
     vertices (:func:`lex_order`, which is :func:`_lex_order`'s stable
     order).  The shell computes that order with numpy, so that a first
-    compile does not compile numba's merge sort (about 3 s)."""
+    compile does not compile numba's merge sort (about 3 s).  ``budget``:
+    the treap work after which the status turns into a scapegoat tree (-1:
+    ``4 n log2 n + 16 n``; 0 from the start)."""
     n = x.shape[0]
     if n < 3:
         raise ValueError("find_intersection needs at least 3 vertices")
@@ -662,12 +878,24 @@ def find_intersection_ordered(x, y, order):
     nfree = 0
     used = 0
     state = _LCG_SEED
-    root = np.full(1, -1, dtype=np.int64)
+    root = np.zeros(6, dtype=np.int64)
+    root[_ROOT] = -1
+    if budget < 0:
+        budget = 4 * n * np.int64(np.ceil(np.log2(n))) + 16 * n
+    root[_BUDGET] = budget
+    flat = np.empty(n, dtype=np.int32)  # scratch for the scapegoat mode
 
     # 3. Sweep the vertices in rank order.  At vertex v, edge e_in = (v-1, v)
     #    and edge e_out = (v, v+1) each start or stop: an edge stops at v when
     #    its other end comes first lexicographically.
     for t in range(n):
+        if root[_MODE] == 0 and root[_WORK] > root[_BUDGET]:
+            # the treap has worked too hard: balance it, go on as a
+            # scapegoat tree
+            if root[_SIZE] > 0:
+                _rebuild(root[_ROOT], root[_SIZE], tree, root, flat)
+            root[_PEAK] = root[_SIZE]
+            root[_MODE] = 1
         v = order[t]
         vp = v - 1 if v > 0 else n - 1
         vn = v + 1 if v + 1 < n else 0
@@ -703,7 +931,7 @@ def find_intersection_ordered(x, y, order):
             # Both stop here: delete both, testing each new adjacency.
             for e in (e_in, e_out):
                 k = slot_of[e]
-                below, above = _delete(k, tree, root)
+                below, above = _delete(k, tree, root, flat)
                 free[nfree] = k
                 nfree += 1
                 if below != -1 and above != -1:
@@ -722,7 +950,7 @@ def find_intersection_ordered(x, y, order):
             _put(k2, e_out, vx, vy, qx, qy, tree)
             slot_of[e_in] = k
             slot_of[e_out] = k2
-            hit, below, above = _insert(k, tree, root)
+            hit, below, above = _insert(k, tree, root, flat)
             if hit != -1:
                 return _pair(tree[hit]["edge"], e_in)
             if below != -1 and _meet_illegally(tree, n, below, k):
@@ -734,7 +962,7 @@ def find_intersection_ordered(x, y, order):
             side = orient_xy(vx, vy, px, py, qx, qy)
             if side == 0:
                 return _pair(e_in, e_out)
-            below, above = _insert_beside(k, k2, side > 0, tree, root)
+            below, above = _insert_beside(k, k2, side > 0, tree, root, flat)
             if below != -1 and _meet_illegally(tree, n, below, k2):
                 return _pair(tree[below]["edge"], e_out)
             if above != -1 and _meet_illegally(tree, n, k2, above):
