@@ -16,7 +16,7 @@ from ..errors import InvalidPolygonError
 from . import _assemble as A
 from . import raycast
 from .consistency import ring_fault
-from .raycast import shoot_all_fast
+from .raycast import shoot_all_fast, shoot_with_trees
 from .result import STAT_NAMES, Ropes, _ro
 from .rope_fast import rope_pass_fast
 from .rope_pass import N_STATS, rope_pass
@@ -220,14 +220,26 @@ def _analyse(prep: Prepared, threads: bool | None = None, certify: bool = False,
         # with threads: the contacts in two halves on two threads (each
         # builds a box tree only if one of its pockets is long)
         h = m // 2 if threads else m
+        # the box tree's budget (docs/algorithm.md, "The worst case"): past it
+        # the rest of each half is answered from the pockets' shortest path trees
         budget = raycast.BUDGET * n * max(1, int(n).bit_length()) // (2 if threads else 1)
-        hb_p = np.ascontiguousarray(hull_p, dtype=np.int64)
-        _pair(shoot,
-              (prep.x, prep.y, prep.xq, prep.yq, js[:h], sj[:h], s2j[:h], hb_p, raycast.LOCAL,
-               budget, st_sh, kind_c[:h], idx_c[:h], kind_w[:h], idx_w[:h]),
-              (prep.x, prep.y, prep.xq, prep.yq, js[h:], sj[h:], s2j[h:], hb_p, raycast.LOCAL,
-               budget, st_sh2, kind_c[h:], idx_c[h:], kind_w[h:], idx_w[h:]),
-              threads)
+        done_a, done_b = _pair(
+            shoot,
+            (prep.x, prep.y, prep.xq, prep.yq, js[:h], sj[:h], s2j[:h], raycast.LOCAL,
+             budget, st_sh, kind_c[:h], idx_c[:h], kind_w[:h], idx_w[:h]),
+            (prep.x, prep.y, prep.xq, prep.yq, js[h:], sj[h:], s2j[h:], raycast.LOCAL,
+             budget, st_sh2, kind_c[h:], idx_c[h:], kind_w[h:], idx_w[h:]),
+            threads)
+        a = done_a
+        b = h + done_b
+        if a < h or b < m:
+            hb_p = np.ascontiguousarray(hull_p, dtype=np.int64)
+            _pair(kernel(shoot_with_trees, n),
+                  (prep.x, prep.y, prep.xq, prep.yq, js[a:h], sj[a:h], s2j[a:h], hb_p,
+                   raycast.LOCAL, st_sh, kind_c[a:h], idx_c[a:h], kind_w[a:h], idx_w[a:h]),
+                  (prep.x, prep.y, prep.xq, prep.yq, js[b:], sj[b:], s2j[b:], hb_p,
+                   raycast.LOCAL, st_sh2, kind_c[b:], idx_c[b:], kind_w[b:], idx_w[b:]),
+                  threads)
     itype = np.int32 if n < 2**31 - 1 else np.int64
     visible, sources, partial, hit_kind, hit_edge = kernel(A.compact, n)(
         order, prep.input_ccw, ccw, cw, vis, js, kind_c, idx_c, kind_w, idx_w, itype

@@ -440,8 +440,36 @@ def _pocket(x, y, j, s, s2):
     return -1, -1, jn, s2
 
 
+@jit
+def _sense(x, y, xq, yq, t, sj, s2j, sense):
+    """The polygon, contact and sources of one sense of contact ``t``
+    (internal numbering, CCW source ``sj``, CW source ``s2j``): the CCW
+    sense on the internal polygon, the CW sense on its mirrored reversal
+    ``xq, yq``, where vertex ``u`` is internal vertex ``(n - u) % n``."""
+    n = x.shape[0] - 1
+    if sense == 0:
+        return x, y, t, sj, s2j
+    return xq, yq, (n - t) % n, (n - s2j) % n, (n - sj) % n
+
+
+@jit
+def _tree_shot(x, y, box, stack, t, w, sense):
+    """The box-tree search for contact ``t`` with source ``w`` (internal
+    numbering) in sense ``sense``; the hit in that sense's numbering, with
+    the search's edges examined and nodes visited."""
+    n = x.shape[0] - 1
+    tp = t - 1 if t > 0 else n - 1
+    k, i, e, visits = first_hit(x, y, box, stack, x[t], y[t], x[w], y[w], x[t], y[t], tp, t, t)
+    if sense == 1:
+        if k == 2:
+            i = (n - i) % n
+        elif k == 3:
+            i = (n - i - 1) % n
+    return k, i, e, visits
+
+
 @jit(nogil=True)
-def shoot_all_fast(x, y, xq, yq, js, ss, s2s, hb, local, budget, stats, kind_c, idx_c, kind_w,
+def shoot_all_fast(x, y, xq, yq, js, ss, s2s, local, budget, stats, kind_c, idx_c, kind_w,
                    idx_w):
     """Both senses' shadows of the contacts ``js`` (internal numbering) with
     CCW sources ``ss`` and CW sources ``s2s``, exactly as the paper engine's
@@ -453,14 +481,12 @@ def shoot_all_fast(x, y, xq, yq, js, ss, s2s, hb, local, budget, stats, kind_c, 
     scanned as the paper engine does; a longer one is searched with
     :func:`first_hit` on one box tree of the internal polygon, built on
     first need and shared by both senses (the CW ray is mapped back to the
-    internal polygon).  Once those searches have cost more than ``budget``
-    (edges examined plus tree nodes visited; ``budget`` is :data:`BUDGET`
-    times n log2 n, split between the threads), the remaining long-pocket
-    shots are answered from the pockets' shortest path trees
-    (:func:`convexrope.core.spm.spm_lookup`: each pocket of the hull
-    boundary ``hb`` that a shot needs, once per sense, O(m log m) for m
-    vertices): so the whole step is O(n log n) in the worst case.  A shot
-    whose tree parent is not its source (never seen) is searched anyway.
+    internal polygon).  When those searches have cost more than ``budget``
+    (edges examined plus tree nodes visited; the shell passes
+    :data:`BUDGET` times n log2 n, split between the threads), the call
+    stops after the current contact and returns how many contacts it has
+    done; :func:`shoot_with_trees` does the rest (a kernel of its own, so
+    that the trees are compiled only for a polygon that needs them).
 
     Fills ``kind_c, idx_c, kind_w, idx_w`` (int64, one entry per contact:
     the hit kind and index of each sense), so that two threads can fill two
@@ -469,33 +495,68 @@ def shoot_all_fast(x, y, xq, yq, js, ss, s2s, hb, local, budget, stats, kind_c, 
     n = x.shape[0] - 1
     box = np.empty((0, 6))
     stack = np.empty(2 * 64 + 4, np.int64)
-    none = np.empty(0, np.int64)
-    par_c, spk_c, spi_c, par_w, spk_w, spi_w = none, none, none, none, none, none
-    done_c = np.zeros(0, np.bool_)
-    done_w = np.zeros(0, np.bool_)
-    hbq = none
     m = js.shape[0]
     examined = 0
     work = 0
+    done = m
+    for q in range(m):
+        if work > budget:
+            done = q
+            break
+        t = js[q]
+        for sense in range(2):
+            px, py, u, s, s2 = _sense(x, y, xq, yq, t, ss[q], s2s[q], sense)
+            k, i, first, last = _pocket(px, py, u, s, s2)
+            if k < 0:
+                if (last - first) % n <= local:
+                    k, i, e = scan_ray(px, py, px[u], py[u], px[s], py[s], px[u], py[u],
+                                       first, last)
+                else:
+                    if box.shape[0] == 0:
+                        box = build_tree(x, y)
+                    k, i, e, visits = _tree_shot(x, y, box, stack, t,
+                                                 ss[q] if sense == 0 else s2s[q], sense)
+                    work += e + visits
+                examined += e
+            if sense == 0:
+                kind_c[q] = k
+                idx_c[q] = i
+            else:
+                kind_w[q] = k
+                idx_w[q] = i
+    stats[STAT_POCKET] += examined
+    return done
+
+
+@jit(nogil=True)
+def shoot_with_trees(x, y, xq, yq, js, ss, s2s, hb, local, stats, kind_c, idx_c, kind_w,
+                     idx_w):
+    """:func:`shoot_all_fast` with every long-pocket shot answered from the
+    pockets' shortest path trees (:func:`convexrope.core.spm.spm_lookup`:
+    each pocket of the hull boundary ``hb`` (ascending) that a shot needs,
+    once per sense, O(m log m) for m vertices).  With it the shadow step is
+    O(n log n) in the worst case: the box-tree searches before it cost at
+    most the budget plus one search (O(n)).  A shot whose tree parent is
+    not its source (never seen) is searched on the box tree."""
+    n = x.shape[0] - 1
+    box = np.empty((0, 6))
+    stack = np.empty(2 * 64 + 4, np.int64)
+    par_c = np.full(n, -1, np.int64)
+    spk_c = np.full(n, -1, np.int64)
+    spi_c = np.full(n, -1, np.int64)
+    par_w = np.full(n, -1, np.int64)
+    spk_w = np.full(n, -1, np.int64)
+    spi_w = np.full(n, -1, np.int64)
+    done_c = np.zeros(hb.shape[0], np.bool_)
+    done_w = np.zeros(hb.shape[0], np.bool_)
+    hbq = np.sort((n - hb) % n)
+    m = js.shape[0]
+    examined = 0
     mapped = 0
     for q in range(m):
         t = js[q]
-        tp = t - 1 if t > 0 else n - 1
         for sense in range(2):
-            if sense == 0:
-                px = x
-                py = y
-                u = t
-                s = ss[q]
-                s2 = s2s[q]
-            else:
-                # the CW sense on the mirrored reversal: vertex u there is
-                # internal vertex (n - u) % n, edge u internal edge (n - u - 1) % n
-                px = xq
-                py = yq
-                u = (n - t) % n
-                s = (n - s2s[q]) % n
-                s2 = (n - ss[q]) % n
+            px, py, u, s, s2 = _sense(x, y, xq, yq, t, ss[q], s2s[q], sense)
             k, i, first, last = _pocket(px, py, u, s, s2)
             if k < 0:
                 if (last - first) % n <= local:
@@ -503,41 +564,20 @@ def shoot_all_fast(x, y, xq, yq, js, ss, s2s, hb, local, budget, stats, kind_c, 
                                        first, last)
                     examined += e
                 else:
-                    if work > budget:
-                        if par_c.shape[0] == 0:
-                            # (allocated only now: no cost unless the budget is spent)
-                            par_c = np.full(n, -1, np.int64)
-                            spk_c = np.full(n, -1, np.int64)
-                            spi_c = np.full(n, -1, np.int64)
-                            par_w = np.full(n, -1, np.int64)
-                            spk_w = np.full(n, -1, np.int64)
-                            spi_w = np.full(n, -1, np.int64)
-                            done_c = np.zeros(hb.shape[0], np.bool_)
-                            done_w = np.zeros(hb.shape[0], np.bool_)
-                            hbq = np.sort((n - hb) % n)
-                        if sense == 0:
-                            p_, k_, i_ = spm_lookup(x, y, hb, u, par_c, spk_c, spi_c, done_c)
-                        else:
-                            p_, k_, i_ = spm_lookup(xq, yq, hbq, u, par_w, spk_w, spi_w,
-                                                    done_w)
-                        if p_ == s % n and k_ > 0:
-                            k = k_
-                            i = i_
-                    if k < 0:
+                    if sense == 0:
+                        p_, k_, i_ = spm_lookup(x, y, hb, u, par_c, spk_c, spi_c, done_c)
+                    else:
+                        p_, k_, i_ = spm_lookup(xq, yq, hbq, u, par_w, spk_w, spi_w, done_w)
+                    if p_ == s % n and k_ > 0:
+                        k = k_
+                        i = i_
+                        mapped += 1
+                    else:  # pragma: no cover - the tree parent is the source
                         if box.shape[0] == 0:
                             box = build_tree(x, y)
-                        w = ss[q] if sense == 0 else s2s[q]
-                        k, i, e, visits = first_hit(x, y, box, stack, x[t], y[t], x[w], y[w],
-                                                    x[t], y[t], tp, t, t)
-                        if sense == 1:
-                            if k == 2:
-                                i = (n - i) % n
-                            elif k == 3:
-                                i = (n - i - 1) % n
+                        k, i, e, _ = _tree_shot(x, y, box, stack, t,
+                                                ss[q] if sense == 0 else s2s[q], sense)
                         examined += e
-                        work += e + visits
-                    else:
-                        mapped += 1
             if sense == 0:
                 kind_c[q] = k
                 idx_c[q] = i
