@@ -111,10 +111,13 @@ class Ropes:  # noqa: PLR0904
         ``tests`` (the other exact predicates of the patch loop, Fig. 9
         case C), ``pushes`` (stack
         pushes), ``patches`` (path-patching iterations, Fig. 9),
-        ``pocket_edges`` (edges examined by the shadow ray shooting) and
+        ``pocket_edges`` (edges examined by the shadow ray shooting),
         ``restored`` (stack positions the fast pass rewrote when restoring
         a replaced chain: at most 2n per pass, ``docs/algorithm.md``; 0
-        for ``engine="paper"``).
+        for ``engine="paper"``) and ``mapped`` (shadows read from the
+        pockets' shortest path trees once the box-tree search has spent
+        its budget; 0 on every polygon measured, see
+        ``docs/algorithm.md``).
     holes_ignored : int
         Interior rings of a shapely Polygon input; holes cannot change what
         is visible or reachable from outside, so they are ignored.
