@@ -505,7 +505,19 @@ def shoot_all_fast(x, y, xq, yq, js, ss, s2s, local, budget, stats, kind_c, idx_
             break
         t = js[q]
         for sense in range(2):
-            px, py, u, s, s2 = _sense(x, y, xq, yq, t, ss[q], s2s[q], sense)
+            if sense == 0:
+                px = x
+                py = y
+                u = t
+                s = ss[q]
+                s2 = s2s[q]
+            else:
+                # the CW sense on the mirrored reversal (see _sense)
+                px = xq
+                py = yq
+                u = (n - t) % n
+                s = (n - s2s[q]) % n
+                s2 = (n - ss[q]) % n
             k, i, first, last = _pocket(px, py, u, s, s2)
             if k < 0:
                 if (last - first) % n <= local:
