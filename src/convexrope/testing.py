@@ -8,9 +8,14 @@ the rope pass: each global invariant is checked through local conditions
 that imply it (a source before its vertex in the sense's order and itself
 visible implies that the source walk reaches ``start``; a turn per tree
 edge covers every turn of every rope), and "meets no edge" by exact ray
-shooting on a box tree of the edges (:mod:`convexrope.core.certify`).
-Cost: O(n log h) for the structural checks, and one ray shot per rope
-segment and per free arc more with ``full=True`` (near-linear in practice).
+shooting on a box tree of the edges (:mod:`convexrope.core.certify`),
+within a budget of work past which the shortest path trees of the hull's
+pockets, computed from the polygon alone, confirm the rope segments and
+free arcs instead (and a free arc no float direction can be aimed into).
+Cost: O(n log h) for the structural checks, and O(n log n) in the worst
+case with ``full=True`` (a free arc the trees do not confirm and no float
+direction can be aimed into is checked with rationals, O(n) each: never on
+the test generators).
 
 Checked invariants
 ------------------
@@ -45,6 +50,7 @@ import numpy as np
 
 from .config import kernel
 from .core import certify as C
+from .core import raycast
 from .core.result import Ropes
 from .errors import CertificateError
 
@@ -70,8 +76,10 @@ def check_ropes(r: Ropes, *, full: bool = False) -> None:
 
     O(n log h) for the structural checks, and with ``full=True`` one exact
     ray shot per rope segment and per free arc over a box tree of the edges
-    (:mod:`convexrope.core.raycast`): near-linear in practice (a 1e5-vertex
-    result is certified in well under a second).
+    (:mod:`convexrope.core.raycast`) until its work passes
+    ``raycast.BUDGET`` times n log2 n, then the pockets' shortest path trees
+    (:mod:`convexrope.core.spm`): O(n log n) in the worst case (a
+    1e5-vertex result is certified in well under a second).
 
     Examples
     --------
@@ -104,8 +112,10 @@ def check_ropes(r: Ropes, *, full: bool = False) -> None:
     x = np.append(xs, xs[:1])
     y = np.append(ys, ys[:1])
     vis = np.ascontiguousarray(r.visible, dtype=np.bool_)
+    # the box tree's budget, as in the shadow step (docs/algorithm.md)
+    budget = raycast.BUDGET * n * max(1, int(n).bit_length())
     code, where, sense, on, und = kernel(C.certify, n)(x, y, bool(r.input_ccw), H, vis, src, pos,
-                                            int(r.start), bool(full))
+                                            int(r.start), bool(full), budget)
     if code != C.OK:
         fail(_WHY[int(code)].format(j=int(where), sense=("ccw", "cw")[int(sense)]))
     if set(hb.tolist()) != set(np.flatnonzero(on).tolist()):

@@ -118,13 +118,46 @@ def test_full_certificate_on_random_generators(gen):
         check_ropes(convexrope.ropes(G.reorient(R, GENERATORS[gen](R))), full=True)
 
 
-def test_full_certificate_catches_a_source_behind_an_edge():
+@pytest.mark.parametrize("gen", ["degenerate", "grid_walk", "paper", "star"])
+def test_full_certificate_with_the_trees(gen, monkeypatch):
+    """``check_ropes(full=True)`` with its budget spent from the start (rope
+    segments and free arcs answered by the pockets' shortest path trees):
+    it accepts every result, and it answers without the box tree (a
+    source the trees do not confirm would be searched there)."""
+    monkeypatch.setattr(raycast, "BUDGET", -1)
+    for k in range(60):
+        R = random.Random(f"certificate-trees-{gen}-{k}")
+        check_ropes(convexrope.ropes(G.reorient(R, GENERATORS[gen](R))), full=True)
+
+
+@pytest.mark.parametrize("gen", ["degenerate", "grid_walk", "near_degenerate"])
+def test_free_arcs_no_float_can_aim_into_are_decided_by_the_trees(gen, monkeypatch):
+    """The free arcs no float direction lies strictly inside (about 0.7 per
+    polygon on these generators) are confirmed by the shortest path trees,
+    in O(1) each: the O(n) rational ray test is never needed."""
+    import convexrope.testing as T
+
+    def refuse(*args):
+        raise AssertionError("a free arc was left to the rational ray test")
+
+    monkeypatch.setattr(T, "_mid_direction", refuse)
+    for k in range(60):
+        R = random.Random(f"free-arcs-{gen}-{k}")
+        check_ropes(convexrope.ropes(G.reorient(R, GENERATORS[gen](R))), full=True)
+
+
+@pytest.mark.parametrize("budget", [8, -1])
+def test_full_certificate_catches_a_source_behind_an_edge(budget, monkeypatch):
     """A source moved to a vertex that is not visible along the segment: the
-    rope segment then meets the polygon before it (``U`` fixture)."""
+    rope segment then meets the polygon before it (``U`` fixture); also
+    with the trees answering from the start (budget -1: the moved source is
+    no tree parent, so the box tree searches the segment and finds the
+    edge)."""
     import dataclasses
 
     from convexrope.testing import CertificateError
 
+    monkeypatch.setattr(raycast, "BUDGET", budget)
     r = convexrope.ropes(G.FIXTURES["U"])
     bad = r._sources.copy()
     j = int(np.flatnonzero(r.visible)[3])

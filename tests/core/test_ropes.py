@@ -349,10 +349,16 @@ def test_fraction_exact_float_inputs():
 # --------------------------------------------------------------------------
 
 
-def test_check_ropes_catches_corruption():
+@pytest.mark.parametrize("budget", [8, -1])
+def test_check_ropes_catches_corruption(budget, monkeypatch):
+    """Corrupted sources, hull and visibility are refused, also with the
+    certificate's shortest path trees answering from the start."""
     import dataclasses
 
+    from convexrope.core import raycast
     from convexrope.testing import CertificateError
+
+    monkeypatch.setattr(raycast, "BUDGET", budget)
 
     pts = G.FIXTURES["spiral"]
     r = convexrope.ropes(pts)

@@ -276,9 +276,12 @@ def spm_shadows(x, y, hb, local):
 @jit
 def pocket_of(hb, u, n):
     """The pocket of vertex ``u``: the ``t`` with ``hb[t] <= u < hb[t + 1]``
-    (the last pocket runs from ``hb[-1]`` to ``hb[0] + n``)."""
+    (the last pocket runs from ``hb[-1]`` to ``hb[0] + n``, so it also holds
+    the vertices before ``hb[0]``)."""
     lo = 0
     hi = hb.shape[0] - 1
+    if u < hb[0]:
+        return hi
     while lo < hi:
         mid = (lo + hi + 1) // 2
         if hb[mid] <= u:
