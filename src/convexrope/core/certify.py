@@ -73,8 +73,10 @@ def _ccw_index(k, n, ccw):
 @jit
 def _trees_setup(x, y, ccw, on):
     """The counterclockwise polygon (``n + 1`` rows), its hull boundary
-    (ascending), its mirrored reversal and that one's hull boundary: the
-    inputs of :func:`convexrope.core.spm.spm_lookup` for both senses."""
+    (ascending), its mirrored reversal and that one's hull boundary, and
+    the per-sense answer arrays (parent, kind, index: ``(2, n)``, -1) and
+    pocket flags: the inputs of :func:`convexrope.core.spm.spm_lookup` for
+    both senses."""
     n = x.shape[0] - 1
     xc = np.empty(n + 1)
     yc = np.empty(n + 1)
@@ -100,7 +102,11 @@ def _trees_setup(x, y, ccw, on):
         xq[u] = xc[i]
         yq[u] = -yc[i]
     hbq = np.sort((n - hbc) % n)
-    return xc, yc, hbc, xq, yq, hbq
+    par = np.full((2, n), -1, np.int64)
+    kind = np.full((2, n), -1, np.int64)
+    idx = np.full((2, n), -1, np.int64)
+    done = np.zeros((2, count), np.bool_)
+    return xc, yc, hbc, xq, yq, hbq, par, kind, idx, done
 
 
 @jit
@@ -238,11 +244,7 @@ def certify(x, y, ccw, hull, visible, src, pos, start, full, budget):
             if full and s != jp and s != (j + 1) % n:
                 if not trees and work > budget:
                     trees = True
-                    xc, yc, hbc, xq, yq, hbq = _trees_setup(x, y, ccw, on)
-                    par = np.full((2, n), -1, np.int64)
-                    tk = np.full((2, n), -1, np.int64)
-                    ti = np.full((2, n), -1, np.int64)
-                    done = np.zeros((2, hbc.shape[0]), np.bool_)
+                    xc, yc, hbc, xq, yq, hbq, par, tk, ti, done = _trees_setup(x, y, ccw, on)
                 free = False
                 if trees:
                     if on[j]:
@@ -295,11 +297,7 @@ def certify(x, y, ccw, hull, visible, src, pos, start, full, budget):
                                       > 0):
                     if not trees:
                         trees = True
-                        xc, yc, hbc, xq, yq, hbq = _trees_setup(x, y, ccw, on)
-                        par = np.full((2, n), -1, np.int64)
-                        tk = np.full((2, n), -1, np.int64)
-                        ti = np.full((2, n), -1, np.int64)
-                        done = np.zeros((2, hbc.shape[0]), np.bool_)
+                        xc, yc, hbc, xq, yq, hbq, par, tk, ti, done = _trees_setup(x, y, ccw, on)
                     if (a == _tree_parent(xc, yc, hbc, xq, yq, hbq, par, tk, ti, done, ccw, j, 0)
                             and b == _tree_parent(xc, yc, hbc, xq, yq, hbq, par, tk, ti, done,
                                                   ccw, j, 1)):
@@ -308,11 +306,7 @@ def certify(x, y, ccw, hull, visible, src, pos, start, full, budget):
                 continue
             if not trees and work > budget:
                 trees = True
-                xc, yc, hbc, xq, yq, hbq = _trees_setup(x, y, ccw, on)
-                par = np.full((2, n), -1, np.int64)
-                tk = np.full((2, n), -1, np.int64)
-                ti = np.full((2, n), -1, np.int64)
-                done = np.zeros((2, hbc.shape[0]), np.bool_)
+                xc, yc, hbc, xq, yq, hbq, par, tk, ti, done = _trees_setup(x, y, ccw, on)
             free = False
             if trees:
                 if on[j]:
