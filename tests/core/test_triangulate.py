@@ -104,10 +104,26 @@ def test_structured_polygons(name):
 
 
 def test_broken_input_is_reported_not_crashed():
-    """A ring that is not simple gets rows of -1 or a set of triangles the
-    check refuses, never a crash or a hang (the kernels never validate)."""
+    """A ring that is not simple, or clockwise, gets rows of -1 or a set of
+    triangles the check refuses, never a crash or a hang (the kernels never
+    validate; an index out of range in a compiled kernel would end the
+    process): a bow tie, clockwise rings, and random point lists."""
     x, y = ccw_arrays([(0, 0), (2, 0), (0, 1), (2, 1), (1, 3)])
     assert fault(x, y, triangulate(x, y)) is not None
+    gens = G.generators()
+    for k in range(200):
+        R = random.Random(f"broken-{k}")
+        x, y = ccw_arrays(G.random_star(R, R.randint(4, 40)))
+        x, y = x[::-1].copy(), y[::-1].copy()  # clockwise
+        assert fault(x, y, triangulate(x, y)) is not None
+        m = R.randint(4, 30)
+        x = np.array([float(R.randint(0, 9)) for _ in range(m)])
+        y = np.array([float(R.randint(0, 9)) for _ in range(m)])
+        triangulate(x, y)  # any answer, but an answer
+        pts = gens["two_opt"](R)
+        R.shuffle(pts)
+        x, y = ccw_arrays(pts)
+        triangulate(x, y)
 
 
 def test_scapegoat_tree_stays_shallow_and_ordered():

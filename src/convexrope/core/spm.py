@@ -142,6 +142,8 @@ def pocket_tree(px, py, tri, src):
     # ``slot`` with funnel buf[lo..hi] after writing val at pos;
     # (1, pos, val) undo a write
     st = np.empty((3 * m + 12, 7), np.int64)
+    seen = np.zeros(tri.shape[0], np.bool_)
+    seen[t0] = True
     for root in range(3):
         sp = 0
         if root == 0:
@@ -184,6 +186,11 @@ def pocket_tree(px, py, tri, src):
             t = slot // 3
             k = slot % 3
             v = tri[t, (k + 2) % 3]
+            if seen[t] or found >= m or v == src or parent[v] >= 0:
+                # (never for a triangulation; a broken one stops here, so
+                # that the arrays are never overrun)
+                continue
+            seen[t] = True
             ti = _tangent(px, py, buf, lo, hi, ap, v)
             parent[v] = buf[ti]
             order[found] = v

@@ -28,8 +28,10 @@ O(n log n) bound for a polygon's edges) and cannot be called from a kernel.
 Every decision is the exact sign of an orientation or a comparison of raw
 coordinates; the vertices must be distinct points of a simple polygon in
 counterclockwise order, with positive area (which the pockets of a simple
-ring are).  Kernels take arrays and never validate;
-the tests check every result exactly (`tests/core/test_triangulate.py`).
+ring are).  Kernels take arrays and never validate, but a broken input
+(clockwise, self-crossing) gives rows of -1 or triangles the tests' exact
+check refuses, never a crash or a hang; the tests check every result
+exactly (`tests/core/test_triangulate.py`).
 """
 
 from __future__ import annotations
@@ -248,7 +250,9 @@ def _monotone_diagonals(px, py, order):
     """Diagonals (``(k, 2)`` vertex pairs) that cut the CCW simple polygon
     ``px, py`` into pieces monotone in the sweep order ``order``
     (de Berg et al., algorithm MakeMonotone, with the sweep running left
-    to right: their "left of" is our "below")."""
+    to right: their "left of" is our "below"); ``(diagonals, ok)``, ``ok``
+    false when the input cannot be a CCW simple polygon (no edge below a
+    vertex that needs one, or too many diagonals)."""
     m = px.shape[0]
     rank = np.empty(m, np.int64)
     for k in range(m):
@@ -281,6 +285,8 @@ def _monotone_diagonals(px, py, order):
         t = kind[v]
         if t == _END or t == _MERGE or (t == _REGULAR and rank[a] < rank[v]):
             # the edge (a, v) leaves the status
+            if helper[a] < 0 or nd + 1 >= m:
+                return diag[:0].copy(), False
             if kind[helper[a]] == _MERGE:
                 diag[nd, 0] = v
                 diag[nd, 1] = helper[a]
@@ -293,6 +299,8 @@ def _monotone_diagonals(px, py, order):
         if t == _SPLIT or t == _MERGE or (t == _REGULAR and rank[a] > rank[v]):
             # v's region is bounded below by the edge directly below it
             e = _sg_below(px, py, v, left, right, root)
+            if e < 0 or nd + 1 >= m:
+                return diag[:0].copy(), False
             if t == _SPLIT or kind[helper[e]] == _MERGE:
                 diag[nd, 0] = v
                 diag[nd, 1] = helper[e]
@@ -305,7 +313,7 @@ def _monotone_diagonals(px, py, order):
                 peak = count
             root = _sg_insert(px, py, v, v, left, right, par, root, count, flat, stack)
             helper[v] = v
-    return diag[:nd].copy()
+    return diag[:nd].copy(), True
 
 
 # ---------------------------------------------------------------------------
@@ -422,7 +430,9 @@ def triangulate(px, py):
     rank = np.empty(m, np.int64)
     for k in range(m):
         rank[order[k]] = k
-    diag = _monotone_diagonals(px, py, order)
+    diag, ok = _monotone_diagonals(px, py, order)
+    if not ok:
+        return bad
     nd = diag.shape[0]
     # every vertex's neighbours (its two polygon neighbours and its
     # diagonals) counterclockwise by direction, as CSR lists; slot i is the
@@ -488,8 +498,10 @@ def triangulate(px, py):
             piece[p] = a
             p += 1
             r = start[b]
-            while nbr[r] != a:
+            while r < start[b + 1] and nbr[r] != a:
                 r += 1
+            if r == start[b + 1]:
+                return bad
             i = r - 1 if r > start[b] else start[b + 1] - 1
             if i == i0:
                 break
