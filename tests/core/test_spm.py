@@ -18,7 +18,7 @@ import pytest
 from pocket_spt import general_position, pocket_trees
 
 import convexrope
-from convexrope.core.spm import pocket_tree, spm_shadows
+from convexrope.core.spm import pocket_tree, spm_lookup, tree_answers
 from convexrope.core.triangulate import triangulate
 from convexrope.core.validate import prepare
 
@@ -77,10 +77,11 @@ def test_tree_parents_are_the_rope_sources():
         inv = np.empty(r.n, np.int64)
         inv[prep.order] = np.arange(r.n)
         hb = np.sort(inv[r.hull_boundary])
-        par, kind, _ = spm_shadows(prep.x, prep.y, hb, -1)
+        par, kind, idx, done = tree_answers(r.n, hb.shape[0])
         for v in np.flatnonzero(r.visible):
             u = inv[v]
-            if par[u] >= 0:
-                assert prep.order[par[u]] == r.ccw_source[v]
+            p, _, _ = spm_lookup(prep.x, prep.y, hb, u, par[0], kind[0], idx[0], done[0])
+            if p >= 0:
+                assert prep.order[p] == r.ccw_source[v]
                 checked += 1
     assert checked > 300

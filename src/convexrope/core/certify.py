@@ -23,7 +23,7 @@ import numpy as np
 from ..config import jit
 from .predicates import cross_xy, dot_xy, orient_xy
 from .raycast import build_tree, first_hit
-from .spm import pocket_of, spm_lookup
+from .spm import pocket_of, spm_lookup, tree_answers
 
 # fault codes of :func:`certify` (0: none)
 OK = 0
@@ -74,9 +74,8 @@ def _ccw_index(k, n, ccw):
 def _trees_setup(x, y, ccw, on):
     """The counterclockwise polygon (``n + 1`` rows), its hull boundary
     (ascending), its mirrored reversal and that one's hull boundary, and
-    the per-sense answer arrays (parent, kind, index: ``(2, n)``, -1) and
-    pocket flags: the inputs of :func:`convexrope.core.spm.spm_lookup` for
-    both senses."""
+    :func:`convexrope.core.spm.tree_answers`: the inputs of
+    :func:`convexrope.core.spm.spm_lookup` for both senses."""
     n = x.shape[0] - 1
     xc = np.empty(n + 1)
     yc = np.empty(n + 1)
@@ -102,10 +101,7 @@ def _trees_setup(x, y, ccw, on):
         xq[u] = xc[i]
         yq[u] = -yc[i]
     hbq = np.sort((n - hbc) % n)
-    par = np.full((2, n), -1, np.int64)
-    kind = np.full((2, n), -1, np.int64)
-    idx = np.full((2, n), -1, np.int64)
-    done = np.zeros((2, count), np.bool_)
+    par, kind, idx, done = tree_answers(n, count)
     return xc, yc, hbc, xq, yq, hbq, par, kind, idx, done
 
 

@@ -38,7 +38,7 @@ from ..config import jit
 from .predicates import cross_xy
 from .rope_pass import STAT_MAPPED, STAT_POCKET
 from .shooting import before, edge_hit, in_open_arc, scan_ray
-from .spm import spm_lookup
+from .spm import spm_lookup, tree_answers
 
 #: Edges per leaf of the box tree.
 LEAF = 4
@@ -553,14 +553,7 @@ def shoot_with_trees(x, y, xq, yq, js, ss, s2s, hb, local, stats, kind_c, idx_c,
     n = x.shape[0] - 1
     box = np.empty((0, 6))
     stack = np.empty(2 * 64 + 4, np.int64)
-    par_c = np.full(n, -1, np.int64)
-    spk_c = np.full(n, -1, np.int64)
-    spi_c = np.full(n, -1, np.int64)
-    par_w = np.full(n, -1, np.int64)
-    spk_w = np.full(n, -1, np.int64)
-    spi_w = np.full(n, -1, np.int64)
-    done_c = np.zeros(hb.shape[0], np.bool_)
-    done_w = np.zeros(hb.shape[0], np.bool_)
+    par, tk, ti, done = tree_answers(n, hb.shape[0])
     hbq = np.sort((n - hb) % n)
     m = js.shape[0]
     examined = 0
@@ -576,10 +569,8 @@ def shoot_with_trees(x, y, xq, yq, js, ss, s2s, hb, local, stats, kind_c, idx_c,
                                        first, last)
                     examined += e
                 else:
-                    if sense == 0:
-                        p_, k_, i_ = spm_lookup(x, y, hb, u, par_c, spk_c, spi_c, done_c)
-                    else:
-                        p_, k_, i_ = spm_lookup(xq, yq, hbq, u, par_w, spk_w, spi_w, done_w)
+                    p_, k_, i_ = spm_lookup(px, py, hb if sense == 0 else hbq, u, par[sense],
+                                            tk[sense], ti[sense], done[sense])
                     if p_ == s % n and k_ > 0:
                         k = k_
                         i = i_

@@ -258,26 +258,17 @@ def _pocket_shadows(x, y, ha, m, par, kind, idx):
             idx[g] = (ha + dmin[i] - 1) % n
 
 
-@jit(nogil=True)
-def spm_shadows(x, y, hb, local):
-    """Shadow answers from the pockets' shortest path trees for every vertex
-    of the CCW polygon ``x, y`` (``n + 1`` rows) inside a pocket of the
-    hull longer than ``local`` edges; ``hb`` is the hull boundary (vertex
-    indices, ascending).  Returns ``(par, kind, idx)`` per vertex: the tree
-    parent (-1 outside such pockets), and the hit (kind 2: vertex ``idx``;
-    3: inside edge ``idx``; -1: no answer) that the ray from the parent
-    through the vertex meets first."""
-    n = x.shape[0] - 1
-    par = np.full(n, -1, np.int64)
-    kind = np.full(n, -1, np.int64)
-    idx = np.full(n, -1, np.int64)
-    h = hb.shape[0]
-    for t in range(h):
-        ha = hb[t]
-        hz = hb[t + 1] if t + 1 < h else hb[0] + n
-        if hz - ha > local and hz - ha >= 2:
-            _pocket_shadows(x, y, ha, hz - ha + 1, par, kind, idx)
-    return par, kind, idx
+@jit
+def tree_answers(n, h):
+    """Empty answer arrays for :func:`spm_lookup`, one row per sense:
+    ``(par, kind, idx)``, each ``(2, n)`` and -1, and ``done``, ``(2, h)``
+    and false, for a polygon of ``n`` vertices with ``h`` hull boundary
+    vertices."""
+    par = np.full((2, n), -1, np.int64)
+    kind = np.full((2, n), -1, np.int64)
+    idx = np.full((2, n), -1, np.int64)
+    done = np.zeros((2, h), np.bool_)
+    return par, kind, idx, done
 
 
 @jit
@@ -300,10 +291,14 @@ def pocket_of(hb, u, n):
 
 @jit
 def spm_lookup(x, y, hb, u, par, kind, idx, done):
-    """:func:`spm_shadows`'s answer for vertex ``u``, computing only the
-    pocket of ``u``, and only once (``done`` per pocket; ``par``, ``kind``
-    and ``idx`` per vertex, filled with -1 at first): ``(par, kind, idx)``
-    of ``u``."""
+    """The shortest-path-tree answer for vertex ``u`` of the CCW polygon
+    ``x, y`` (``n + 1`` rows) whose hull boundary is ``hb`` (ascending):
+    ``(par, kind, idx)``, the tree parent (-1 for a hull boundary vertex)
+    and the hit that the ray from the parent through ``u`` meets first
+    (kind 2: vertex ``idx``; 3: inside edge ``idx``; -1: no answer).  The
+    pocket of ``u`` is computed on first need, once (``done`` per pocket;
+    ``par``, ``kind`` and ``idx`` per vertex, -1 at first: one row of
+    :func:`tree_answers`)."""
     n = x.shape[0] - 1
     t = pocket_of(hb, u, n)
     if not done[t]:

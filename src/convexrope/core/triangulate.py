@@ -417,6 +417,13 @@ def _monotone_triangles(px, py, rank, piece, p, tri, k, seq, chain, stack):
     return k
 
 
+@jit
+def _failed(m):
+    """The answer of :func:`triangulate` for an input it cannot
+    triangulate: ``m - 2`` rows of -1."""
+    return np.full((m - 2, 3), -1, np.int64)
+
+
 @jit(nogil=True)
 def triangulate(px, py):
     """Triangles of the CCW simple polygon ``px, py`` (distinct points,
@@ -424,7 +431,6 @@ def triangulate(px, py):
     counterclockwise.  O(m log m) in the worst case, exact.  Rows of -1
     (never for a valid input) mark a failure."""
     m = px.shape[0]
-    bad = np.full((m - 2, 3), -1, np.int64)
     tri = np.full((m - 2, 3), -1, np.int64)
     order = _lex_order(px, py)
     rank = np.empty(m, np.int64)
@@ -432,7 +438,7 @@ def triangulate(px, py):
         rank[order[k]] = k
     diag, ok = _monotone_diagonals(px, py, order)
     if not ok:
-        return bad
+        return _failed(m)
     nd = diag.shape[0]
     # every vertex's neighbours (its two polygon neighbours and its
     # diagonals) counterclockwise by direction, as CSR lists; slot i is the
@@ -491,7 +497,7 @@ def triangulate(px, py):
         p = 0
         while True:
             if used[i] or p >= m:
-                return bad
+                return _failed(m)
             used[i] = True
             a = owner[i]
             b = nbr[i]
@@ -501,15 +507,15 @@ def triangulate(px, py):
             while r < start[b + 1] and nbr[r] != a:
                 r += 1
             if r == start[b + 1]:
-                return bad
+                return _failed(m)
             i = r - 1 if r > start[b] else start[b + 1] - 1
             if i == i0:
                 break
         if p < 3:
-            return bad
+            return _failed(m)
         k = _monotone_triangles(px, py, rank, piece, p, tri, k, seq, chain, stack)
         if k < 0:
-            return bad
+            return _failed(m)
     if k != m - 2:
-        return bad
+        return _failed(m)
     return tri
